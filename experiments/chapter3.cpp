@@ -238,6 +238,67 @@ std::vector<Evaluation> TrainTestBlocks(Matrix d_train, Matrix d_test,
   return out;
 }
 
+// Evaluations and models packed for the stage cache (stages "ch3_single", "ch3_dlc", "ch3_pca"),
+// so a killed run resumes after the last finished descriptor, pair or PCA fold instead of
+// retraining every SVM. Margins are stored as double, bit for bit; predictions and accuracies
+// are recomputed from them on load, so a reused stage gives exactly the tables of a fresh one.
+std::string PackModel(const TrainedModel& m) {
+  Matrix head(1, 2);
+  head << (m.is_oisvm ? 1.0 : 0.0), m.a;
+  return learn::PackParts({learn::SerializeMatrix(head),
+                           m.is_oisvm ? m.oisvm.Serialize() : m.svm.Serialize()});
+}
+TrainedModel UnpackModel(const std::string& bytes) {
+  const auto parts = learn::UnpackParts(bytes, "chapter3 model", 2);
+  const Matrix head = learn::DeserializeMatrix(parts[0]);
+  if (head.rows() != 1 || head.cols() != 2) throw Error("chapter3 model: bad header");
+  TrainedModel m;
+  m.is_oisvm = head(0, 0) != 0.0;
+  m.a = head(0, 1);
+  if (m.is_oisvm)
+    m.oisvm = learn::OneVsAllOisvm::Deserialize(parts[1]);
+  else
+    m.svm = learn::OneVsAllSvm::Deserialize(parts[1]);
+  return m;
+}
+// Parts: the per-test margins, then `extra`.
+std::string PackEvaluations(const std::vector<Evaluation>& evals,
+                            const std::vector<std::string>& extra) {
+  std::vector<std::string> parts;
+  for (const auto& e : evals) parts.push_back(learn::SerializeMatrix(e.margins));
+  parts.insert(parts.end(), extra.begin(), extra.end());
+  return learn::PackParts(parts);
+}
+// Inverse of PackEvaluations for the test label lists `y_tests`; `extra` receives the rest.
+std::vector<Evaluation> UnpackEvaluations(const std::string& bytes,
+                                          const std::vector<std::vector<int>>& y_tests,
+                                          size_t num_extra, std::vector<std::string>* extra) {
+  auto parts = learn::UnpackParts(bytes, "chapter3 evaluation", y_tests.size() + num_extra);
+  std::vector<Evaluation> out;
+  for (size_t t = 0; t < y_tests.size(); ++t) {
+    Evaluation e;
+    e.margins = learn::DeserializeMatrix(parts[t]);
+    if (e.margins.rows() != static_cast<Eigen::Index>(y_tests[t].size()))
+      throw Error("chapter3 evaluation: margins do not match the test sequence");
+    e.predicted = learn::ArgMaxRows(e.margins);
+    e.accuracy = 100.0 * eval::Accuracy(e.predicted, y_tests[t]);
+    out.push_back(std::move(e));
+  }
+  if (extra) extra->assign(parts.begin() + y_tests.size(), parts.end());
+  return out;
+}
+std::string PackDoubles(const std::vector<double>& v) {
+  Matrix m(1, static_cast<Eigen::Index>(v.size()));
+  for (size_t i = 0; i < v.size(); ++i) m(0, static_cast<Eigen::Index>(i)) = v[i];
+  return learn::SerializeMatrix(m);
+}
+std::vector<double> UnpackDoubles(const std::string& bytes, size_t expected) {
+  const Matrix m = learn::DeserializeMatrix(bytes);
+  if (m.rows() != 1 || m.cols() != static_cast<Eigen::Index>(expected))
+    throw Error(StrCat("chapter3: expected ", expected, " values in a cached vector"));
+  return std::vector<double>(m.data(), m.data() + m.size());
+}
+
 // Rows/columns of a float distance matrix, as double (learn::Slice on the float original: the
 // values are the same, without a double copy of the whole matrix).
 Matrix SliceAsDouble(const FeatureMatrix& m, const std::vector<int>& rows,
@@ -696,6 +757,13 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
   // Peak memory is then a few descriptors' matrices, not all 42 (issue 6: ~32 GB as double for
   // the full profile).
   size_t dist_bytes = 0;  // one descriptor's float matrices (for the memory estimate in the log)
+  // Content hash of each descriptor's histograms (all frames): the input of its distance stage
+  // and of every evaluation stage built on it.
+  std::vector<std::string> hist_hash(specs.size());
+  ParallelFor(specs.size(), threads, [&](size_t s) {
+    hist_hash[s] =
+        Sha256Hex(learn::SerializeMatrix(FeatureMatrix(cat.middleCols(col_off[s], specs[s].size()))));
+  });
   auto distances = [&](size_t s) {
     const FeatureMatrix h = cat.middleCols(col_off[s], specs[s].size());
     // The histogram rows are training frames then test frames; ntr fixes the split.
@@ -704,7 +772,7 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
                     {"train_frames", Value(static_cast<int64_t>(ntr))}},
                    {},
                    "1"};
-    spec.input_hashes.push_back(Sha256Hex(learn::SerializeMatrix(h)));
+    spec.input_hashes.push_back(hist_hash[s]);
     const Artifact a = ctx.Stage(spec, [&] {
       const FeatureMatrix htr = h.topRows(ntr), hte = h.bottomRows(h.rows() - ntr);
       return PackDist(learn::Chi2DistanceMatrix(htr, threads),
@@ -713,6 +781,33 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
     DistPair d = UnpackDist(a.data);
     dist_bytes = d.bytes();
     return d;
+  };
+
+  // What every evaluation stage depends on besides its histograms: labels, folds, the test split
+  // and the classifier with its parameters.
+  std::string eval_inputs;
+  {
+    std::string b = StrCat("folds ", fo.num_folds, "\n");
+    for (size_t i = 0; i < ntr; ++i) b += StrCat(y_train[i], ":", folds[i], " ");
+    for (const auto& y : y_test) {
+      b += "\ntest";
+      for (int v : y) b += StrCat(" ", v);
+    }
+    b += StrCat("\nclasses ", classes);
+    eval_inputs = Sha256Hex(b);
+  }
+  auto eval_spec = [&](const std::string& name, std::vector<std::string> inputs) {
+    StageSpec spec{name,
+                   {{"classifier", Value(so.oisvm ? "oisvm" : "libsvm")},
+                    {"c", Value(so.svm.c)},
+                    {"epsilon", Value(so.svm.epsilon)},
+                    {"shrinking", Value(so.svm.shrinking)},
+                    {"eta", Value(so.oisvm ? so.oisvm_options.eta : 0.0)},
+                    {"max_newton", Value(static_cast<int64_t>(so.oisvm_options.max_newton))}},
+                   std::move(inputs),
+                   "1"};
+    spec.input_hashes.push_back(eval_inputs);
+    return spec;
   };
 
   eval::MarginThresholdOptions mto;
@@ -739,19 +834,31 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
   std::vector<eval::SelectionCandidate> cands;
   for (size_t s = 0; s < specs.size(); ++s) {
     phase.Restart();
-    DistPair d = distances(s);
-    t_dist += phase.Seconds();
-    phase.Restart();
-    const std::vector<double> acc =
-        CrossValidate(d.train, y_train, folds, fo.num_folds, classes, so, threads);
+    // Stage "ch3_single": fold accuracies, test margins and the model trained on training1-3.
+    StageSpec spec = eval_spec("ch3_single", {hist_hash[s]});
+    spec.params["descriptor"] = Value(specs[s].Name());
+    double secs_dist = 0;
+    const Artifact art = ctx.Stage(spec, [&] {
+      DistPair d = distances(s);
+      secs_dist = phase.Seconds();
+      const std::vector<double> cv =
+          CrossValidate(d.train, y_train, folds, fo.num_folds, classes, so, threads);
+      Matrix dtr = d.train.cast<double>();
+      d.train = FeatureMatrix();
+      Matrix dte = d.test.cast<double>();
+      d.test = FeatureMatrix();
+      TrainedModel m;
+      const std::vector<Evaluation> ev =
+          TrainTestBlocks(std::move(dtr), std::move(dte), y_train, y_test, classes, so, &m);
+      return PackEvaluations(ev, {PackDoubles(cv), PackModel(m)});
+    });
+    std::vector<std::string> extra;
+    single[s] = UnpackEvaluations(art.data, y_test, 2, &extra);
+    const std::vector<double> acc = UnpackDoubles(extra[0], static_cast<size_t>(fo.num_folds));
+    models[s] = UnpackModel(extra[1]);
+    t_dist += secs_dist;
     const eval::MeanStd ms = eval::ComputeMeanStd(acc);
     json jt = json::object();
-    Matrix dtr = d.train.cast<double>();
-    d.train = FeatureMatrix();
-    Matrix dte = d.test.cast<double>();
-    d.test = FeatureMatrix();
-    single[s] =
-        TrainTestBlocks(std::move(dtr), std::move(dte), y_train, y_test, classes, so, &models[s]);
     for (size_t t = 0; t < tests.size(); ++t) {
       jt[test_names[t]] = single[s][t].accuracy;
       jt[test_names[t] + "_imageclef"] = score_json(single[s][t], t);
@@ -768,8 +875,10 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
                      {"test", jt}});
     cands.push_back(
         {specs[s].Name(), kTypes[specs[s].type], static_cast<double>(specs[s].size()), ms.mean});
-    ctx.Log(StrCat("descriptor ", specs[s].Name(), ": cv ", ms.mean, " +- ", ms.std));
-    t_single += phase.Seconds();
+    ctx.Log(StrCat("descriptor ", s + 1, "/", specs.size(), " ", specs[s].Name(), ": cv ", ms.mean,
+                   " +- ", ms.std, art.reused ? " (cached)" : StrCat(" (", secs_dist,
+                   " s distances, ", phase.Seconds() - secs_dist, " s SVMs)")));
+    t_single += phase.Seconds() - secs_dist;
   }
   ctx.Log(StrCat("chapter3: one descriptor's distance matrices take ", dist_bytes / 1048576.0,
                  " MiB as float (", 2 * dist_bytes / 1048576.0, " MiB as double); ", specs.size(),
@@ -811,24 +920,39 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
   // DLC distance = sum of the parents' chi2 distances (chi2 is additive over dimensions). The
   // parents' matrices are read back from the stage cache; consecutive pairs share parent a, which
   // is read once for the run of pairs.
+  // Stage "ch3_dlc" per pair: the DLC's test margins and model.
   size_t held = specs.size();
   DistPair da;
+  auto dlc_eval = [&](size_t a, size_t b, TrainedModel* model) {
+    StageSpec spec = eval_spec("ch3_dlc", {hist_hash[a], hist_hash[b]});
+    spec.params["a"] = Value(specs[a].Name());
+    spec.params["b"] = Value(specs[b].Name());
+    const Artifact art = ctx.Stage(spec, [&] {
+      if (held != a) da = distances(a), held = a;
+      Matrix dtr, dte;
+      {
+        const DistPair db = distances(b);
+        dtr = da.train.cast<double>() + db.train.cast<double>();
+        dte = da.test.cast<double>() + db.test.cast<double>();
+      }
+      TrainedModel m;
+      const std::vector<Evaluation> ev =
+          TrainTestBlocks(std::move(dtr), std::move(dte), y_train, y_test, classes, so, &m);
+      return PackEvaluations(ev, {PackModel(m)});
+    });
+    std::vector<std::string> extra;
+    std::vector<Evaluation> ev = UnpackEvaluations(art.data, y_test, 1, &extra);
+    if (model) *model = UnpackModel(extra[0]);
+    return ev;
+  };
   for (size_t p = 0; p < pairs.size(); ++p) {
     const auto [a, b] = pairs[p];
-    if (held != a) da = distances(a), held = a;
-    Matrix dtr, dte;
-    {
-      const DistPair db = distances(b);
-      dtr = da.train.cast<double>() + db.train.cast<double>();
-      dte = da.test.cast<double>() + db.test.cast<double>();
-    }
     json j = {{"kind", kinds[p]},
               {"a", id_of(a)},
               {"b", id_of(b)},
               {"size_a", specs[a].size()},
               {"size_b", specs[b].size()}};
-    const std::vector<Evaluation> dlcs =
-        TrainTestBlocks(std::move(dtr), std::move(dte), y_train, y_test, classes, so);
+    const std::vector<Evaluation> dlcs = dlc_eval(a, b, nullptr);
     for (size_t t = 0; t < tests.size(); ++t) {
       const Evaluation& dlc = dlcs[t];
       const Matrix clc_m = learn::ClcMargins({&single[a][t].margins, &single[b][t].margins});
@@ -840,8 +964,10 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
                           {"dlc_imageclef", score_json(dlc, t)}};
     }
     jcomb[p] = j;
+    ctx.Log(StrCat("combination ", p + 1, "/", pairs.size(), " ", id_of(a), "+", id_of(b), " (",
+                   kinds[p], ")"));
   }
-  da = DistPair();
+  da = DistPair(), held = specs.size();  // dlc_eval must not reuse the dropped matrices
   const double t_comb = phase.Seconds();
 
   // ---- per-frame timings on this machine (Tables 3.1, 3.2) ----
@@ -976,16 +1102,8 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
     const size_t sa = find_spec(0), sb = find_spec(1);
     if (sa < specs.size() && sb < specs.size()) {
       TrainedModel m;
-      std::vector<Evaluation> ev;
-      {
-        Matrix dtr, dte;
-        {
-          const DistPair pa = distances(sa), pb = distances(sb);
-          dtr = pa.train.cast<double>() + pb.train.cast<double>();
-          dte = pa.test.cast<double>() + pb.test.cast<double>();
-        }
-        ev = TrainTestBlocks(std::move(dtr), std::move(dte), y_train, y_test, classes, so, &m);
-      }
+      const std::vector<Evaluation> ev = dlc_eval(sa, sb, &m);
+      da = DistPair(), held = specs.size();
       const std::vector<int> svs = m.Vectors();
       const int sz = specs[sa].size() + specs[sb].size();
       FeatureMatrix sv_rows(static_cast<Eigen::Index>(svs.size()), sz);
@@ -1065,9 +1183,24 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
           accs.push_back(e.accuracy);
         return accs;
       };
+      // Stages "ch3_pca_fold" (one per CV fold) and "ch3_pca_test": accuracies per k, on the
+      // histograms of all 42 descriptors.
+      std::string all_hist;
+      for (const auto& h : hist_hash) all_hist += h;
+      all_hist = Sha256Hex(all_hist);
+      auto pca_spec = [&](const std::string& name) {
+        StageSpec spec = eval_spec(name, {all_hist});
+        std::string dv;
+        for (int k : dims) dv += StrCat(dv.empty() ? "" : ",", k);
+        spec.params["dims"] = Value(dv);
+        return spec;
+      };
       // Cross-validation: PCA fitted on the training folds only.
       std::vector<std::vector<double>> cv(dims.size(), std::vector<double>(fo.num_folds));
       ParallelFor(static_cast<size_t>(fo.num_folds), threads, [&](size_t f) {
+        StageSpec spec = pca_spec("ch3_pca_fold");
+        spec.params["fold"] = Value(static_cast<int64_t>(f));
+        const Artifact art = ctx.Stage(spec, [&] {
         const auto tr = eval::FoldTrain(folds, static_cast<int>(f));
         const auto te = eval::FoldTest(folds, static_cast<int>(f));
         FeatureMatrix xtr(tr.size(), ctr.cols()), xte(te.size(), ctr.cols());
@@ -1082,21 +1215,35 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
         const FeatureMatrix ptr = pca.Transform(xtr), pte = pca.Transform(xte);
         std::vector<int> rows(te.size());
         for (size_t i = 0; i < te.size(); ++i) rows[i] = static_cast<int>(i);
+        std::vector<double> accs;
         for (size_t k = 0; k < dims.size(); ++k)
-          cv[k][f] = eval_k(ptr, pte, dims[k], ytr, {rows}, {yte})[0];
+          accs.push_back(eval_k(ptr, pte, dims[k], ytr, {rows}, {yte})[0]);
+        return PackDoubles(accs);
+        });
+        const std::vector<double> accs = UnpackDoubles(art.data, dims.size());
+        for (size_t k = 0; k < dims.size(); ++k) cv[k][f] = accs[k];
+        ctx.Log(StrCat("PCA fold ", f + 1, "/", fo.num_folds, art.reused ? " (cached)" : ""));
       });
-      learn::PcaOptions po;
-      po.components = kmax;
-      const learn::Pca pca = learn::Pca::Fit(ctr, po);
-      const FeatureMatrix ptr = pca.Transform(ctr), pte = pca.Transform(cte);
-      std::vector<std::vector<int>> rows(tests.size());
-      size_t off = 0;
-      for (size_t t = 0; t < tests.size(); ++t) {
-        for (size_t k = 0; k < tests[t].size(); ++k) rows[t].push_back(static_cast<int>(off + k));
-        off += tests[t].size();
-      }
+      const Artifact test_art = ctx.Stage(pca_spec("ch3_pca_test"), [&] {
+        learn::PcaOptions po;
+        po.components = kmax;
+        const learn::Pca pca = learn::Pca::Fit(ctr, po);
+        const FeatureMatrix ptr = pca.Transform(ctr), pte = pca.Transform(cte);
+        std::vector<std::vector<int>> rows(tests.size());
+        size_t off = 0;
+        for (size_t t = 0; t < tests.size(); ++t) {
+          for (size_t k = 0; k < tests[t].size(); ++k) rows[t].push_back(static_cast<int>(off + k));
+          off += tests[t].size();
+        }
+        std::vector<double> accs;  // k-major: dims x tests
+        for (size_t k = 0; k < dims.size(); ++k)
+          for (double a : eval_k(ptr, pte, dims[k], y_train, rows, y_test)) accs.push_back(a);
+        return PackDoubles(accs);
+      });
+      const std::vector<double> test_acc = UnpackDoubles(test_art.data, dims.size() * tests.size());
       for (size_t k = 0; k < dims.size(); ++k) {
-        const auto acc = eval_k(ptr, pte, dims[k], y_train, rows, y_test);
+        const std::vector<double> acc(test_acc.begin() + k * tests.size(),
+                                      test_acc.begin() + (k + 1) * tests.size());
         const eval::MeanStd ms = eval::ComputeMeanStd(cv[k]);
         json j = {{"k", dims[k]}, {"cv_mean", ms.mean}, {"cv_std", ms.std}};
         for (size_t t = 0; t < tests.size(); ++t) j[test_names[t]] = acc[t];

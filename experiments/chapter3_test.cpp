@@ -5,6 +5,8 @@
 #include <catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
 
 #include "core/image/imageclef.h"
 #include "core/util/fs.h"
@@ -98,6 +100,27 @@ TEST_CASE("chapter3 end to end on a tiny generated sequence set") {
   const Table t32 = ReadCsvTable(tmp + "/run1/tables/table_3_2_frame_times.csv");
   CHECK(t32.rows.size() == 3);  // 1, 2, 4 processors
   CHECK(t32.rows[0][t32.ColumnIndex("thesis_ms")].real == Approx(475.2));
+  // Resume: with the job result gone (a run killed after its last stage), a rerun on the same
+  // cache computes no stage (every descriptor, pair and PCA fold evaluation is cached) and gives
+  // byte-identical tables.
+  std::filesystem::remove_all(tmp + "/cache/jobs");
+  o.out_dir = tmp + "/run1b";
+  REQUIRE(RunLocal(o) == 0);
+  const auto prov = nlohmann::json::parse(ReadFile(tmp + "/run1b/provenance.json"));
+  CHECK(prov["stages"]["computed"] == 0);
+  std::map<std::string, int> reused;
+  for (const auto& st : prov["job_times"][0]["stages"])
+    if (st["reused"].get<bool>()) ++reused[st["name"].get<std::string>()];
+  CHECK(reused["ch3_single"] == 28);  // 2 image types x 2 dictionaries x 7 pyramids
+  CHECK(reused["ch3_dlc"] >= 1);
+  CHECK(reused["ch3_pca_fold"] == 4);
+  CHECK(reused["ch3_pca_test"] == 1);
+  for (const char* t :
+       {"table_3_3_descriptor_cv_accuracy", "table_3_4_selected_descriptors",
+        "table_3_5_same_source_combinations", "table_3_6_different_source_combinations",
+        "table_3_7_3_8_best_results", "figure_3_5_pca_accuracy"})
+    CHECK(ReadFile(tmp + "/run1/tables/" + t + ".csv") ==
+          ReadFile(tmp + "/run1b/tables/" + t + ".csv"));
   // A fresh computation with one thread gives byte-identical tables.
   o.out_dir = tmp + "/run2";
   o.cache_dir = tmp + "/cache2";

@@ -187,9 +187,14 @@ class LocalJobContext : public JobContext {
   uint64_t seed() const override { return job_.seed; }
   int threads() const override { return threads_; }
   std::string run_dir() const override { return run_dir_; }
+  // Each line carries the seconds since the job started and is flushed at once, so a long job's
+  // progress can be followed in its log (tail -f) and survives a kill.
   void Log(const std::string& line) override {
     std::lock_guard<std::mutex> lock(mu_);
-    if (log_) *log_ << line << "\n";
+    if (!log_) return;
+    char stamp[32];
+    std::snprintf(stamp, sizeof(stamp), "[%8.1f s] ", since_start_.Seconds());
+    *log_ << stamp << line << "\n" << std::flush;
   }
 
   using JobContext::Stage;
@@ -272,6 +277,7 @@ class LocalJobContext : public JobContext {
   const Job& job_;
   std::string cache_;
   std::ofstream* log_;
+  Timer since_start_;
   std::string run_dir_;
   int threads_;
   StageState* stages_;

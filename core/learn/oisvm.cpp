@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "core/learn/serialize.h"
 #include "core/util/error.h"
 
 namespace hribench::learn {
@@ -132,6 +133,39 @@ void OneVsAllOisvm::Margins(const double* k_row, double* margins) const {
 std::string OneVsAllOisvm::Summary() const {
   return StrCat(num_classes(), " classes, basis of ", basis_.size(), " of ", num_train_,
                 " training samples, ", max_steps_, " Newton steps at most");
+}
+
+std::string OneVsAllOisvm::Serialize() const {
+  Matrix head(1, 3);
+  head << num_train_, max_steps_, num_classes();
+  Matrix basis(static_cast<Eigen::Index>(basis_.size()), 1), bias(1, num_classes());
+  for (size_t j = 0; j < basis_.size(); ++j) basis(static_cast<Eigen::Index>(j), 0) = basis_[j];
+  for (int c = 0; c < num_classes(); ++c) bias(0, c) = bias_[c];
+  return PackParts(
+      {SerializeMatrix(head), SerializeMatrix(basis), SerializeMatrix(beta_), SerializeMatrix(bias)});
+}
+
+OneVsAllOisvm OneVsAllOisvm::Deserialize(const std::string& bytes) {
+  const std::vector<std::string> parts = UnpackParts(bytes, "oisvm model", 4);
+  const Matrix head = DeserializeMatrix(parts[0]);
+  const Matrix basis = DeserializeMatrix(parts[1]);
+  OneVsAllOisvm m;
+  m.beta_ = DeserializeMatrix(parts[2]);
+  const Matrix bias = DeserializeMatrix(parts[3]);
+  if (head.rows() != 1 || head.cols() != 3 || basis.cols() != 1 ||
+      m.beta_.rows() != basis.rows() || m.beta_.cols() != head(0, 2) || bias.rows() != 1 ||
+      bias.cols() != head(0, 2))
+    throw Error("oisvm model: inconsistent sizes");
+  m.num_train_ = static_cast<int>(head(0, 0));
+  m.max_steps_ = static_cast<int>(head(0, 1));
+  for (Eigen::Index j = 0; j < basis.rows(); ++j) {
+    const int b = static_cast<int>(basis(j, 0));
+    if (b < 0 || b >= m.num_train_)
+      throw Error(StrCat("oisvm model: basis index ", b, " outside [0, ", m.num_train_, ")"));
+    m.basis_.push_back(b);
+  }
+  for (Eigen::Index c = 0; c < bias.cols(); ++c) m.bias_.push_back(bias(0, c));
+  return m;
 }
 
 }  // namespace hribench::learn

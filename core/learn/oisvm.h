@@ -51,6 +51,11 @@ class OneVsAllOisvm {
   // "9 classes, basis of 120 of 5000 training samples, 7 Newton steps at most".
   std::string Summary() const;
 
+  // Exact binary round trip (basis, coefficients and biases bit for bit), for the stage cache.
+  // Deserialize throws hribench::Error on a malformed buffer.
+  std::string Serialize() const;
+  static OneVsAllOisvm Deserialize(const std::string& bytes);
+
  private:
   std::vector<int> basis_;
   Matrix beta_;               // |B| x classes

@@ -67,6 +67,13 @@ TEST_CASE("OISVM on exp-chi2: accurate like C-SVC, with a basis smaller than the
   CHECK(OneVsAllOisvm::Train(k, ytr, 3, coarse).basis().size() < m.basis().size());
   CHECK(OneVsAllOisvm::Train(k, ytr, 3, o).Margins(kt) == m.Margins(kt));
   CHECK(m.Summary().find("basis of") != std::string::npos);
+  // Exact round trip through the stage-cache format.
+  const std::string bytes = m.Serialize();
+  const OneVsAllOisvm back = OneVsAllOisvm::Deserialize(bytes);
+  CHECK(back.Margins(kt) == m.Margins(kt));
+  CHECK(back.basis() == m.basis());
+  CHECK(back.Summary() == m.Summary());
+  CHECK_THROWS_AS(OneVsAllOisvm::Deserialize(bytes.substr(0, bytes.size() - 8)), Error);
 }
 
 TEST_CASE("OISVM rejects bad options and a missing class never wins") {

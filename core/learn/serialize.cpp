@@ -57,4 +57,39 @@ Matrix DeserializeMatrix(const std::string& b) {
   return m;
 }
 
+std::string PackParts(const std::vector<std::string>& parts) {
+  std::string out("HRBP");
+  const uint64_t n = parts.size();
+  out.append(reinterpret_cast<const char*>(&n), 8);
+  for (const auto& p : parts) {
+    const uint64_t size = p.size();
+    out.append(reinterpret_cast<const char*>(&size), 8);
+  }
+  for (const auto& p : parts) out += p;
+  return out;
+}
+
+std::vector<std::string> UnpackParts(const std::string& b, const char* what, size_t expected) {
+  if (b.size() < 12 || std::memcmp(b.data(), "HRBP", 4) != 0)
+    throw Error(StrCat(what, ": bad header (expected HRBP)"));
+  uint64_t n = 0;
+  std::memcpy(&n, b.data() + 4, 8);
+  if (n > (b.size() - 12) / 8)
+    throw Error(StrCat(what, ": ", n, " parts do not fit in ", b.size(), " bytes"));
+  if (expected != 0 && n != expected)
+    throw Error(StrCat(what, ": ", n, " parts, expected ", expected));
+  size_t off = 12 + 8 * n;
+  std::vector<std::string> parts(n);
+  for (uint64_t i = 0; i < n; ++i) {
+    uint64_t size = 0;
+    std::memcpy(&size, b.data() + 12 + 8 * i, 8);
+    if (size > b.size() - off)
+      throw Error(StrCat(what, ": part ", i, " of ", size, " bytes runs past the end"));
+    parts[i] = b.substr(off, size);
+    off += size;
+  }
+  if (off != b.size()) throw Error(StrCat(what, ": ", b.size() - off, " trailing bytes"));
+  return parts;
+}
+
 }  // namespace hribench::learn

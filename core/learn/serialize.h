@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "core/learn/types.h"
 
@@ -16,5 +17,12 @@ FeatureMatrix DeserializeFeatureMatrix(const std::string& bytes);
 // The same on `size` bytes at `data` (a part of a larger buffer, without copying it first).
 FeatureMatrix DeserializeFeatureMatrix(const char* data, size_t size);
 Matrix DeserializeMatrix(const std::string& bytes);
+
+// Several blobs in one: magic "HRBP", uint64 count, `count` uint64 sizes, then the blobs.
+std::string PackParts(const std::vector<std::string>& parts);
+// Throws hribench::Error naming `what` on a malformed buffer or when the count differs from
+// `expected` (0: any count).
+std::vector<std::string> UnpackParts(const std::string& bytes, const char* what,
+                                     size_t expected = 0);
 
 }  // namespace hribench::learn

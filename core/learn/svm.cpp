@@ -6,6 +6,7 @@
 #include <cmath>
 #include <mutex>
 
+#include "core/learn/serialize.h"
 #include "core/util/error.h"
 #include "core/util/parallel.h"
 
@@ -128,6 +129,46 @@ std::vector<int> OneVsAllSvm::SupportVectors() const {
 std::string OneVsAllSvm::Summary() const {
   return StrCat(num_classes(), " classes, ", SupportVectors().size(), " SVs (union) of ", num_train_,
                 " training samples");
+}
+
+std::string OneVsAllSvm::Serialize() const {
+  Matrix head(1, 2);
+  head << num_train_, num_classes();
+  std::vector<std::string> parts{SerializeMatrix(head)};
+  for (const BinarySvm& b : binaries_) {
+    Matrix m(static_cast<Eigen::Index>(b.sv.size()) + 1, 2);
+    m(0, 0) = b.rho;
+    m(0, 1) = static_cast<double>(b.sv.size());
+    for (size_t i = 0; i < b.sv.size(); ++i) m(i + 1, 0) = b.sv[i], m(i + 1, 1) = b.coef[i];
+    parts.push_back(SerializeMatrix(m));
+  }
+  return PackParts(parts);
+}
+
+OneVsAllSvm OneVsAllSvm::Deserialize(const std::string& bytes) {
+  const std::vector<std::string> parts = UnpackParts(bytes, "svm model");
+  if (parts.empty()) throw Error("svm model: no header");
+  const Matrix head = DeserializeMatrix(parts[0]);
+  if (head.rows() != 1 || head.cols() != 2 || head(0, 1) + 1 != static_cast<double>(parts.size()))
+    throw Error("svm model: bad header");
+  OneVsAllSvm model;
+  model.num_train_ = static_cast<int>(head(0, 0));
+  for (size_t c = 1; c < parts.size(); ++c) {
+    const Matrix m = DeserializeMatrix(parts[c]);
+    if (m.cols() != 2 || m.rows() < 1 || m(0, 1) + 1 != static_cast<double>(m.rows()))
+      throw Error(StrCat("svm model: class ", c - 1, " is malformed"));
+    BinarySvm b;
+    b.rho = m(0, 0);
+    for (Eigen::Index i = 1; i < m.rows(); ++i) {
+      const int sv = static_cast<int>(m(i, 0));
+      if (sv < 0 || sv >= model.num_train_)
+        throw Error(StrCat("svm model: support vector ", sv, " outside [0, ", model.num_train_, ")"));
+      b.sv.push_back(sv);
+      b.coef.push_back(m(i, 1));
+    }
+    model.binaries_.push_back(std::move(b));
+  }
+  return model;
 }
 
 std::vector<int> ArgMaxRows(const Matrix& m) {

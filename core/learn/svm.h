@@ -57,6 +57,11 @@ class OneVsAllSvm {
   // "9 classes, 1234 SVs (union) of 5000 training samples".
   std::string Summary() const;
 
+  // Exact binary round trip (support vectors, coefficients and rho bit for bit), for the stage
+  // cache. Deserialize throws hribench::Error on a malformed buffer.
+  std::string Serialize() const;
+  static OneVsAllSvm Deserialize(const std::string& bytes);
+
  private:
   std::vector<BinarySvm> binaries_;
   int num_train_ = 0;

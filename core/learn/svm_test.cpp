@@ -4,6 +4,7 @@
 #include "core/learn/chi2.h"
 #include "core/learn/learn_test_util.h"
 #include "core/learn/combination.h"
+#include "core/learn/serialize.h"
 #include "core/learn/svm.h"
 #include "core/util/error.h"
 #include "core/util/rng.h"
@@ -88,4 +89,39 @@ TEST_CASE("SVM rejects bad options") {
   CHECK(!o.Check().empty());
   Matrix k = Matrix::Identity(2, 2);
   CHECK_THROWS_AS(OneVsAllSvm::Train(k, {0, 1}, 2, o), Error);
+}
+
+TEST_CASE("one-vs-all SVM serialises bit for bit and rejects damaged buffers") {
+  Rng rng(5);
+  std::vector<int> ytr, yte;
+  for (int i = 0; i < 60; ++i) ytr.push_back(i % 3);
+  for (int i = 0; i < 30; ++i) yte.push_back(i % 3);
+  const FeatureMatrix xtr = Toy(ytr, {0, 1, 2}, 6, rng), xte = Toy(yte, {0, 1, 2}, 6, rng);
+  const double a = MeanPairDistance(Chi2DistanceMatrix(xtr));
+  const Matrix k = ExpChi2Kernel(Chi2DistanceMatrix(xtr), a);
+  const Matrix kt = ExpChi2Kernel(Chi2DistanceMatrix(xte, xtr), a);
+  const OneVsAllSvm svm = OneVsAllSvm::Train(k, ytr, 3, SvmOptions());
+  const std::string bytes = svm.Serialize();
+  const OneVsAllSvm back = OneVsAllSvm::Deserialize(bytes);
+  CHECK(back.Margins(kt) == svm.Margins(kt));  // exact, not approximate
+  CHECK(back.SupportVectors() == svm.SupportVectors());
+  CHECK(back.num_train() == 60);
+  CHECK(back.Serialize() == bytes);
+  CHECK_THROWS_AS(OneVsAllSvm::Deserialize(bytes.substr(0, bytes.size() - 1)), Error);
+  CHECK_THROWS_AS(OneVsAllSvm::Deserialize("HRBP"), Error);
+  CHECK_THROWS_AS(OneVsAllSvm::Deserialize(PackParts({})), Error);
+}
+
+TEST_CASE("PackParts round trip and malformed buffers") {
+  const std::vector<std::string> parts = {"", "abc", std::string(1000, 'x')};
+  const std::string b = PackParts(parts);
+  CHECK(UnpackParts(b, "t") == parts);
+  CHECK(UnpackParts(b, "t", 3) == parts);
+  CHECK_THROWS_WITH(UnpackParts(b, "blob", 2), Catch::Contains("blob: 3 parts, expected 2"));
+  CHECK_THROWS_AS(UnpackParts(b + "y", "t"), Error);            // trailing byte
+  CHECK_THROWS_AS(UnpackParts(b.substr(0, b.size() - 1), "t"), Error);  // truncated
+  std::string huge = b;
+  huge[4] = '\x7f';  // count far beyond the buffer
+  CHECK_THROWS_AS(UnpackParts(huge, "t"), Error);
+  CHECK_THROWS_AS(UnpackParts("HRBM", "t"), Error);
 }
