@@ -258,6 +258,43 @@ void Chapter3Bench(BenchContext& ctx) {
   ctx.Report("target_frame_ratio", ms1 / 50.0, "x of 50 ms budget");
 }
 
+// `hribench bench chi2`: the chi2 distance matrix (the chapter3 "ch3_dist" stage: 7,112 x 13,580
+// pairs per descriptor in the full profile) against the per-pair scalar loop it replaced, one
+// thread, on histograms with empty bins; the results must be bit-identical.
+void Chi2Bench(BenchContext& ctx) {
+  Rng rng(3);
+  ctx.Report("avx2_path", learn::Chi2UsesAvx2() ? 1.0 : 0.0, "bool");
+  for (int dim : {80, 800}) {
+    learn::FeatureMatrix x(400, dim), y(1200, dim);
+    for (auto* m : {&x, &y})
+      for (Eigen::Index i = 0; i < m->rows(); ++i) {
+        for (int k = 0; k < dim; ++k)
+          (*m)(i, k) = rng.Uniform() < 0.4 ? 0.f : static_cast<float>(rng.Uniform());
+        m->row(i) /= m->row(i).sum();
+      }
+    Timer t;
+    const learn::Matrix d = learn::Chi2DistanceMatrix(x, y, 1);
+    const double ms_lib = t.Millis();
+    t.Restart();
+    learn::Matrix ref(x.rows(), y.rows());
+    for (Eigen::Index i = 0; i < x.rows(); ++i)
+      for (Eigen::Index j = 0; j < y.rows(); ++j)
+        ref(i, j) = learn::Chi2Distance(x.row(i).data(), y.row(j).data(), dim);
+    const double ms_ref = t.Millis();
+    HRIBENCH_CHECK_MSG(d == ref, "chi2 matrix differs from the scalar loop at dim ", dim);
+    const double pairs = static_cast<double>(x.rows() * y.rows());
+    const std::string tag = "dim" + std::to_string(dim);
+    ctx.Report("matrix_ns_per_pair_" + tag, 1e6 * ms_lib / pairs, "ns");
+    ctx.Report("scalar_loop_ns_per_pair_" + tag, 1e6 * ms_ref / pairs, "ns");
+    ctx.Report("speedup_" + tag, ms_ref / ms_lib, "x");
+  }
+}
+
+HRIBENCH_REGISTER(RegisterBench(
+    {"chi2",
+     "chi2 distance matrix (AVX2 lanes) vs the per-pair scalar loop, one thread, bit-identical",
+     Chi2Bench}));
+
 HRIBENCH_REGISTER(RegisterBench(
     {"chapter3",
      "per-frame generate+classify of the |x|=800 DLC descriptor (Table 3.2) at 1 and 2 threads, "

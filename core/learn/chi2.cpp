@@ -1,6 +1,9 @@
 #include "core/learn/chi2.h"
 
+#include <immintrin.h>
+
 #include <cmath>
+#include <cstdlib>
 
 #include "core/util/error.h"
 #include "core/util/parallel.h"
@@ -25,13 +28,72 @@ double Chi2Distance(const float* a, const float* b, int dim) {
   return s;
 }
 
+namespace {
+
+// y rows in blocks of 4, interleaved by dimension: block b holds y(4b + l, k) at [b][4 k + l]
+// (rows past the end are zeros; their results are never stored).
+std::vector<float> InterleaveFour(const FeatureMatrix& y) {
+  const Eigen::Index m = y.rows(), dim = y.cols();
+  const Eigen::Index blocks = (m + 3) / 4;
+  std::vector<float> out(static_cast<size_t>(blocks * 4 * dim), 0.f);
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::Index k = 0; k < dim; ++k) out[static_cast<size_t>((j / 4) * 4 * dim + 4 * k + j % 4)] = y(j, k);
+  return out;
+}
+
+// chi2(x, y_l) for the four rows l of an interleaved block, one AVX2 lane per pair. Each lane does
+// exactly the double operations of Chi2Distance in the same order (no FMA; a term whose sum is
+// not > 0 adds +0.0, which leaves the sum unchanged), so the results are bit-identical to the
+// scalar loop: tables do not depend on which path ran.
+__attribute__((target("avx2"))) void Chi2FourAvx2(const float* x, const float* yb, int dim,
+                                                  double* out) {
+  __m256d s = _mm256_setzero_pd();
+  const __m256d zero = _mm256_setzero_pd();
+  for (int k = 0; k < dim; ++k) {
+    const __m256d a = _mm256_set1_pd(static_cast<double>(x[k]));
+    const __m256d b = _mm256_cvtps_pd(_mm_loadu_ps(yb + 4 * k));
+    const __m256d sum = _mm256_add_pd(a, b);
+    const __m256d diff = _mm256_sub_pd(a, b);
+    const __m256d term = _mm256_div_pd(_mm256_mul_pd(diff, diff), sum);
+    s = _mm256_add_pd(s, _mm256_and_pd(term, _mm256_cmp_pd(sum, zero, _CMP_GT_OQ)));
+  }
+  _mm256_storeu_pd(out, s);
+}
+
+bool UseAvx2() {
+  static const bool use = __builtin_cpu_supports("avx2") && std::getenv("HRIBENCH_NO_AVX2") == nullptr;
+  return use;
+}
+
+// Row i of D against the y rows [j0, m), into d(i, j) (d column-major).
+void Chi2Row(const float* xi, const FeatureMatrix& y, const std::vector<float>& yb, Eigen::Index j0,
+             Matrix* d, Eigen::Index i) {
+  const int dim = static_cast<int>(y.cols());
+  const Eigen::Index m = y.rows();
+  if (yb.empty()) {
+    for (Eigen::Index j = j0; j < m; ++j) (*d)(i, j) = Chi2Distance(xi, y.row(j).data(), dim);
+    return;
+  }
+  double four[4];
+  for (Eigen::Index b = j0 / 4; b * 4 < m; ++b) {
+    Chi2FourAvx2(xi, yb.data() + static_cast<size_t>(b * 4 * dim), dim, four);
+    for (Eigen::Index l = 0; l < 4; ++l) {
+      const Eigen::Index j = 4 * b + l;
+      if (j >= j0 && j < m) (*d)(i, j) = four[l];
+    }
+  }
+}
+
+}  // namespace
+
+bool Chi2UsesAvx2() { return UseAvx2(); }
+
 Matrix Chi2DistanceMatrix(const FeatureMatrix& x, const FeatureMatrix& y, int threads) {
   HRIBENCH_CHECK_MSG(x.cols() == y.cols(), "chi2: ", x.cols(), " vs ", y.cols(), " columns");
   Matrix d(x.rows(), y.rows());
-  const int dim = static_cast<int>(x.cols());
+  const std::vector<float> yb = UseAvx2() ? InterleaveFour(y) : std::vector<float>();
   ParallelFor(static_cast<size_t>(x.rows()), threads, [&](size_t i) {
-    for (Eigen::Index j = 0; j < y.rows(); ++j)
-      d(i, j) = Chi2Distance(x.row(i).data(), y.row(j).data(), dim);
+    Chi2Row(x.row(i).data(), y, yb, 0, &d, static_cast<Eigen::Index>(i));
   });
   return d;
 }
@@ -39,10 +101,9 @@ Matrix Chi2DistanceMatrix(const FeatureMatrix& x, const FeatureMatrix& y, int th
 Matrix Chi2DistanceMatrix(const FeatureMatrix& x, int threads) {
   const Eigen::Index n = x.rows();
   Matrix d = Matrix::Zero(n, n);
-  const int dim = static_cast<int>(x.cols());
+  const std::vector<float> xb = UseAvx2() ? InterleaveFour(x) : std::vector<float>();
   ParallelFor(static_cast<size_t>(n), threads, [&](size_t i) {
-    for (Eigen::Index j = static_cast<Eigen::Index>(i) + 1; j < n; ++j)
-      d(i, j) = Chi2Distance(x.row(i).data(), x.row(j).data(), dim);
+    Chi2Row(x.row(i).data(), x, xb, static_cast<Eigen::Index>(i) + 1, &d, static_cast<Eigen::Index>(i));
   });
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = i + 1; j < n; ++j) d(j, i) = d(i, j);

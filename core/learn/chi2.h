@@ -26,10 +26,15 @@ struct Chi2KernelOptions {
 // chi2 between two histograms of `dim` values.
 double Chi2Distance(const float* a, const float* b, int dim);
 
-// D(i, j) = chi2(x_i, y_j): |x| x |y| distances. Columns of x and y must agree.
+// D(i, j) = chi2(x_i, y_j): |x| x |y| distances. Columns of x and y must agree. On CPUs with
+// AVX2 four pairs run at once, one per lane, each bit-identical to Chi2Distance (set
+// HRIBENCH_NO_AVX2 to force the scalar loop); results never depend on the path or threads.
 Matrix Chi2DistanceMatrix(const FeatureMatrix& x, const FeatureMatrix& y, int threads = 1);
 // D(i, j) = chi2(x_i, x_j), symmetric with zero diagonal (computes each pair once).
 Matrix Chi2DistanceMatrix(const FeatureMatrix& x, int threads = 1);
+
+// True when the distance matrices use the AVX2 path.
+bool Chi2UsesAvx2();
 
 // Mean of D(i, j) over distinct pairs i < j of `indices` (all rows when empty). D must be square.
 double MeanPairDistance(const Matrix& d, const std::vector<int>& indices = {});

@@ -92,3 +92,24 @@ TEST_CASE("DLC distance equals the distance of the concatenated descriptors") {
   const Matrix dab = Chi2DistanceMatrix(ab);
   CHECK((DlcDistance({&da, &db}) - dab).cwiseAbs().maxCoeff() < 1e-12);
 }
+
+TEST_CASE("distance matrices are bit-identical to the scalar chi2 of each pair (AVX2 lanes)") {
+  // Sizes around the 4-row blocks of the vector path, empty bins in both, and whole empty rows.
+  if (!Chi2UsesAvx2()) WARN("this CPU has no AVX2: only the scalar path is checked");
+  for (int m : {1, 2, 3, 4, 5, 9}) {
+    FeatureMatrix x = RandomHistograms(6, 37, 10 + m, true);
+    FeatureMatrix y = RandomHistograms(m, 37, 20 + m, true);
+    x.row(2).setZero();
+    y.row(m - 1).setZero();
+    const Matrix dxy = Chi2DistanceMatrix(x, y, 2);
+    const Matrix dyy = Chi2DistanceMatrix(y, 1);
+    for (int i = 0; i < x.rows(); ++i)
+      for (int j = 0; j < m; ++j) {
+        const double ref = Chi2Distance(x.row(i).data(), y.row(j).data(), 37);
+        CHECK(dxy(i, j) == ref);  // exact: tables must not depend on the path that ran
+      }
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j)
+        CHECK(dyy(i, j) == (i == j ? 0.0 : Chi2Distance(y.row(i).data(), y.row(j).data(), 37)));
+  }
+}
