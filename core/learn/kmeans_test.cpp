@@ -1,6 +1,7 @@
 #include <catch.hpp>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 
 #include "core/learn/kmeans.h"
 #include "core/learn/knn.h"
@@ -108,5 +109,40 @@ TEST_CASE("PCA recovers a planted subspace; Gram and covariance paths agree") {
   CHECK(std::abs(pc.components().col(0).dot(es.eigenvectors().col(5))) == Approx(1.0).margin(1e-6));
   CHECK(pc.variances()[0] == Approx(es.eigenvalues()[5]).epsilon(1e-6));
   o.components = 7;
+  CHECK_THROWS_AS(Pca::Fit(x, o), Error);
+}
+
+TEST_CASE("PCA by subspace iteration agrees with the full Gram decomposition") {
+  // n = 600 samples of d = 900 dimensions (d > n: Gram path), spectrum decaying like 1/j; k = 60
+  // gives a block of 124 <= n / 4, so the iterative solver runs unless `exact` is set.
+  Rng rng(8);
+  const int n = 600, d = 900, k = 60;
+  Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(d, 200);
+  for (int j = 0; j < 200; ++j)
+    for (int i = 0; i < d; ++i) basis(i, j) = rng.Normal();
+  basis = Eigen::HouseholderQR<Eigen::MatrixXd>(basis).householderQ() *
+          Eigen::MatrixXd::Identity(d, 200);
+  FeatureMatrix x(n, d);
+  for (int s = 0; s < n; ++s) {
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(d);
+    for (int j = 0; j < 200; ++j) v += basis.col(j) * rng.Normal(0, 10.0 / (j + 1));
+    for (int i = 0; i < d; ++i) x(s, i) = static_cast<float>(v[i] + rng.Normal(0, 0.01));
+  }
+  PcaOptions o;
+  o.components = k;
+  const Pca it = Pca::Fit(x, o);
+  o.exact = true;
+  const Pca ex = Pca::Fit(x, o);
+  for (int j = 0; j < k; ++j) CHECK(it.variances()[j] == Approx(ex.variances()[j]).epsilon(1e-6));
+  // The spans of the first m components agree (projectors). At m = 60 the eigenvalue gap is 3%
+  // (variances ~ 1/j^2), where the span itself is ill-conditioned: 8e-5 measured.
+  for (auto [m, tol] : {std::pair<int, double>{10, 1e-6}, {30, 1e-5}, {60, 1e-3}}) {
+    const Eigen::MatrixXd a = it.components().leftCols(m), b = ex.components().leftCols(m);
+    CHECK((a * a.transpose() - b * b.transpose()).norm() < tol);
+  }
+  // Deterministic: the same fit twice is bit-identical.
+  o.exact = false;
+  CHECK(Pca::Fit(x, o).components() == it.components());
+  o.power_iterations = 0;
   CHECK_THROWS_AS(Pca::Fit(x, o), Error);
 }

@@ -1,16 +1,29 @@
 #include "core/learn/pca.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 
 #include "core/util/error.h"
+#include "core/util/rng.h"
 
 namespace hribench::learn {
 
 std::string PcaOptions::Check() const {
-  return components >= 1 ? "" : StrCat("pca.components must be >= 1, got ", components);
+  if (components < 1) return StrCat("pca.components must be >= 1, got ", components);
+  if (power_iterations < 1)
+    return StrCat("pca.power_iterations must be >= 1, got ", power_iterations);
+  return "";
 }
+
+namespace {
+// Orthonormal basis of the columns of a (n x b, n >= b), by Householder QR.
+Eigen::MatrixXd Orthonormalise(const Eigen::MatrixXd& a) {
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
+  return qr.householderQ() * Eigen::MatrixXd::Identity(a.rows(), a.cols());
+}
+}  // namespace
 
 Pca Pca::Fit(const FeatureMatrix& x, const PcaOptions& options) {
   const std::string err = options.Check();
@@ -39,13 +52,51 @@ Pca Pca::Fit(const FeatureMatrix& x, const PcaOptions& options) {
       p.variances_[j] = std::max(0.0, es.eigenvalues()[d - 1 - j]);
     }
   } else {
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es((c * c.transpose()) * norm);
-    for (Eigen::Index j = 0; j < k; ++j) {
-      const double lambda = std::max(0.0, es.eigenvalues()[n - 1 - j]);
-      Eigen::VectorXd v = c.transpose() * es.eigenvectors().col(n - 1 - j);
-      const double len = v.norm();
-      p.components_.col(j) = len > 0 ? Eigen::VectorXd(v / len) : Eigen::VectorXd::Zero(d);
-      p.variances_[j] = lambda;
+    // Gram matrix G = c c^T / (n - 1).
+    const Eigen::Index b = std::min<Eigen::Index>(n, k + std::max<Eigen::Index>(64, k / 4));
+    Eigen::MatrixXd u(n, k);  // Gram eigenvectors, largest first
+    const bool iterative = !options.exact && 4 * b <= n;
+    if (!iterative) {
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es((c * c.transpose()) * norm);
+      for (Eigen::Index j = 0; j < k; ++j) {
+        p.variances_[j] = std::max(0.0, es.eigenvalues()[n - 1 - j]);
+        u.col(j) = es.eigenvectors().col(n - 1 - j);
+      }
+    } else {
+      // Lower triangle by a rank update (half the products of c c^T), then mirrored.
+      Eigen::MatrixXd g = Eigen::MatrixXd::Zero(n, n);
+      g.selfadjointView<Eigen::Lower>().rankUpdate(c, norm);
+      g.triangularView<Eigen::StrictlyUpper>() = g.transpose();
+      Rng rng(options.seed);
+      Eigen::MatrixXd q(n, b);
+      for (Eigen::Index j = 0; j < b; ++j)
+        for (Eigen::Index i = 0; i < n; ++i) q(i, j) = rng.Normal();
+      q = Orthonormalise(g * q);
+      for (int it = 1; it < options.power_iterations; ++it) q = Orthonormalise(g * q);
+      // Rayleigh-Ritz on span(q): eigenpairs of q^T G q (b x b).
+      const Eigen::MatrixXd t = q.transpose() * (g * q);
+      g = Eigen::MatrixXd();
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (t + t.transpose()));
+      for (Eigen::Index j = 0; j < k; ++j) {
+        p.variances_[j] = std::max(0.0, es.eigenvalues()[b - 1 - j]);
+        u.col(j) = q * es.eigenvectors().col(b - 1 - j);
+      }
+      // Components c^T u_j / |c^T u_j|, all k in one product (one pass over c instead of k).
+      p.components_ = c.transpose() * u;
+      for (Eigen::Index j = 0; j < k; ++j) {
+        const double len = p.components_.col(j).norm();
+        if (len > 0)
+          p.components_.col(j) /= len;
+        else
+          p.components_.col(j).setZero();
+      }
+    }
+    if (!iterative) {  // one product per component, as before the iterative solver existed
+      for (Eigen::Index j = 0; j < k; ++j) {
+        Eigen::VectorXd v = c.transpose() * u.col(j);
+        const double len = v.norm();
+        p.components_.col(j) = len > 0 ? Eigen::VectorXd(v / len) : Eigen::VectorXd::Zero(d);
+      }
     }
   }
   // Deterministic sign: the largest-magnitude entry of each component is positive.

@@ -3,6 +3,7 @@
 // training data only.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "core/learn/types.h"
@@ -14,6 +15,17 @@ struct PcaOptions {
   int components = 50;
   // Divide projections by sqrt(eigenvalue) (unit variance per component).
   bool whiten = false;
+  // Solver for the n x n Gram matrix when d > n. A full eigendecomposition is O(n^3) and memory
+  // bound (Eigen: ~10 min for n = 6,400, the full Chapter 3 profile's training folds). When the
+  // block b = k + max(64, k / 4) is at most n / 4, the top k eigenvectors are computed instead by
+  // block subspace iteration (Halko, Martinsson and Tropp 2011, Alg. 4.4 + Rayleigh-Ritz) from a
+  // seeded Gaussian start: `power_iterations` products with the Gram matrix, each followed by a
+  // QR re-orthonormalisation. Deterministic (fixed seed), and the span of the first k components
+  // agrees with the full decomposition to ~1e-6 on the test spectra (pca_test). `exact` forces
+  // the full decomposition.
+  bool exact = false;
+  int power_iterations = 6;
+  uint64_t seed = 1;
   std::string Check() const;
 };
 
