@@ -290,6 +290,43 @@ void Chi2Bench(BenchContext& ctx) {
   }
 }
 
+// `hribench bench pca`: PCA of the 11,220-value concatenation to k = 800 on n = 3,200 samples (half
+// a full-profile training fold), full Gram eigendecomposition vs block subspace iteration, in one
+// run; reports the agreement of the top-100 spans and of the captured variance.
+void PcaBench(BenchContext& ctx) {
+  Rng rng(4);
+  const int n = 3200, d = 11220, k = 800;
+  // Rows: sparse histogram-like vectors around 9 class prototypes (low-rank structure + noise).
+  learn::FeatureMatrix proto(9, d), x(n, d);
+  for (Eigen::Index i = 0; i < proto.size(); ++i)
+    proto.data()[i] = rng.Uniform() < 0.7 ? 0.f : static_cast<float>(rng.Uniform());
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < d; ++j)
+      x(i, j) = std::max(0.f, proto(i % 9, j) + static_cast<float>(rng.Normal(0, 0.05)));
+  learn::PcaOptions o;
+  o.components = k;
+  o.solver = learn::PcaOptions::Solver::kExact;
+  Timer t;
+  const learn::Pca ex = learn::Pca::Fit(x, o);
+  const double s_exact = t.Seconds();
+  o.solver = learn::PcaOptions::Solver::kIterative;  // kAuto would pick exact at n = 3,200
+  t.Restart();
+  const learn::Pca it = learn::Pca::Fit(x, o);
+  const double s_iter = t.Seconds();
+  const Eigen::MatrixXd a = ex.components().leftCols(100), b = it.components().leftCols(100);
+  ctx.Report("exact_fit", s_exact, "s");
+  ctx.Report("iterative_fit", s_iter, "s");
+  ctx.Report("speedup", s_exact / s_iter, "x");
+  ctx.Report("top100_projector_difference", (a * a.transpose() - b * b.transpose()).norm(), "");
+  ctx.Report("captured_variance_ratio_k800", it.variances().sum() / ex.variances().sum(), "");
+}
+
+HRIBENCH_REGISTER(RegisterBench(
+    {"pca",
+     "PCA 11,220 -> 800 dimensions on 3,200 samples: full Gram eigendecomposition vs block "
+     "subspace iteration",
+     PcaBench}));
+
 HRIBENCH_REGISTER(RegisterBench(
     {"chi2",
      "chi2 distance matrix (AVX2 lanes) vs the per-pair scalar loop, one thread, bit-identical",

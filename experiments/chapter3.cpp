@@ -20,6 +20,10 @@
 //     exp(-||x-y||^2 / A) (A = mean training squared distance) instead of exp-chi2: Figs. 3.5, 3.6;
 //  8. ImageCLEF score on test1 (all frames classified, and with a margin threshold): Fig. 3.8;
 //  9. per-frame phase times and the |x| = 800 DLC frame time on this machine: Tables 3.1, 3.2.
+// Every SVM evaluation is a stage too ("ch3_single" per descriptor: fold accuracies, test margins
+// and model; "ch3_dlc" per pair; "ch3_pca_fold" per fold and "ch3_pca_test"), so a killed run
+// resumes after the last finished evaluation; the job log (flushed per line, with elapsed seconds)
+// shows "descriptor i/42", "combination i/N" and "PCA fold i/10" as they finish.
 // The thesis used online independent SVMs; libsvm's C-SVC is the default classifier and
 // params.classifier = oisvm selects core/learn/oisvm.h (issue 6).
 #include <algorithm>

@@ -114,7 +114,7 @@ TEST_CASE("PCA recovers a planted subspace; Gram and covariance paths agree") {
 
 TEST_CASE("PCA by subspace iteration agrees with the full Gram decomposition") {
   // n = 600 samples of d = 900 dimensions (d > n: Gram path), spectrum decaying like 1/j; k = 60
-  // gives a block of 124 <= n / 4, so the iterative solver runs unless `exact` is set.
+  // gives a block of 124 <= n / 4, so kAuto takes the iterative solver.
   Rng rng(8);
   const int n = 600, d = 900, k = 60;
   Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(d, 200);
@@ -131,7 +131,7 @@ TEST_CASE("PCA by subspace iteration agrees with the full Gram decomposition") {
   PcaOptions o;
   o.components = k;
   const Pca it = Pca::Fit(x, o);
-  o.exact = true;
+  o.solver = PcaOptions::Solver::kExact;
   const Pca ex = Pca::Fit(x, o);
   for (int j = 0; j < k; ++j) CHECK(it.variances()[j] == Approx(ex.variances()[j]).epsilon(1e-6));
   // The spans of the first m components agree (projectors). At m = 60 the eigenvalue gap is 3%
@@ -140,9 +140,10 @@ TEST_CASE("PCA by subspace iteration agrees with the full Gram decomposition") {
     const Eigen::MatrixXd a = it.components().leftCols(m), b = ex.components().leftCols(m);
     CHECK((a * a.transpose() - b * b.transpose()).norm() < tol);
   }
-  // Deterministic: the same fit twice is bit-identical.
-  o.exact = false;
+  // Deterministic: the same fit twice is bit-identical; kAuto took the iterative solver.
+  o.solver = PcaOptions::Solver::kIterative;
   CHECK(Pca::Fit(x, o).components() == it.components());
+  CHECK(it.components() != ex.components());
   o.power_iterations = 0;
   CHECK_THROWS_AS(Pca::Fit(x, o), Error);
 }

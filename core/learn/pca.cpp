@@ -55,7 +55,9 @@ Pca Pca::Fit(const FeatureMatrix& x, const PcaOptions& options) {
     // Gram matrix G = c c^T / (n - 1).
     const Eigen::Index b = std::min<Eigen::Index>(n, k + std::max<Eigen::Index>(64, k / 4));
     Eigen::MatrixXd u(n, k);  // Gram eigenvectors, largest first
-    const bool iterative = !options.exact && 4 * b <= n;
+    const bool iterative =
+        options.solver == PcaOptions::Solver::kIterative ||
+        (options.solver == PcaOptions::Solver::kAuto && 4 * b <= n);
     if (!iterative) {
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es((c * c.transpose()) * norm);
       for (Eigen::Index j = 0; j < k; ++j) {

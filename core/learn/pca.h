@@ -16,14 +16,15 @@ struct PcaOptions {
   // Divide projections by sqrt(eigenvalue) (unit variance per component).
   bool whiten = false;
   // Solver for the n x n Gram matrix when d > n. A full eigendecomposition is O(n^3) and memory
-  // bound (Eigen: ~10 min for n = 6,400, the full Chapter 3 profile's training folds). When the
-  // block b = k + max(64, k / 4) is at most n / 4, the top k eigenvectors are computed instead by
-  // block subspace iteration (Halko, Martinsson and Tropp 2011, Alg. 4.4 + Rayleigh-Ritz) from a
-  // seeded Gaussian start: `power_iterations` products with the Gram matrix, each followed by a
-  // QR re-orthonormalisation. Deterministic (fixed seed), and the span of the first k components
-  // agrees with the full decomposition to ~1e-6 on the test spectra (pca_test). `exact` forces
-  // the full decomposition.
-  bool exact = false;
+  // bound (Eigen: ~10 min for n = 6,400, the full Chapter 3 profile's training folds). The
+  // iterative solver computes only the top k eigenvectors, by block subspace iteration (Halko,
+  // Martinsson and Tropp 2011, Alg. 4.4, + Rayleigh-Ritz) on a block of b = k + max(64, k / 4)
+  // columns from a seeded Gaussian start: `power_iterations` products with the Gram matrix, each
+  // followed by a QR re-orthonormalisation. Deterministic (fixed seed); its variances and leading
+  // spans agree with the full decomposition to ~1e-6 on the test spectra (kmeans_test). kAuto
+  // takes it when b <= n / 4 and the full decomposition otherwise.
+  enum class Solver { kAuto, kExact, kIterative };
+  Solver solver = Solver::kAuto;
   int power_iterations = 6;
   uint64_t seed = 1;
   std::string Check() const;
