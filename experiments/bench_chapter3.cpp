@@ -292,7 +292,9 @@ void Chi2Bench(BenchContext& ctx) {
 
 // `hribench bench pca`: PCA of the 11,220-value concatenation to k = 800 on n = 3,200 samples (half
 // a full-profile training fold), full Gram eigendecomposition vs block subspace iteration, in one
-// run; reports the agreement of the top-100 spans and of the captured variance.
+// run; reports the captured variance (the data are 9 prototypes + isotropic noise: beyond the
+// 9-dimensional signal the spectrum is a flat plateau, where individual components are not
+// defined, so spans are compared on the signal only).
 void PcaBench(BenchContext& ctx) {
   Rng rng(4);
   const int n = 3200, d = 11220, k = 800;
@@ -313,11 +315,11 @@ void PcaBench(BenchContext& ctx) {
   t.Restart();
   const learn::Pca it = learn::Pca::Fit(x, o);
   const double s_iter = t.Seconds();
-  const Eigen::MatrixXd a = ex.components().leftCols(100), b = it.components().leftCols(100);
+  const Eigen::MatrixXd a = ex.components().leftCols(8), b = it.components().leftCols(8);
   ctx.Report("exact_fit", s_exact, "s");
   ctx.Report("iterative_fit", s_iter, "s");
   ctx.Report("speedup", s_exact / s_iter, "x");
-  ctx.Report("top100_projector_difference", (a * a.transpose() - b * b.transpose()).norm(), "");
+  ctx.Report("signal_span_projector_difference", (a * a.transpose() - b * b.transpose()).norm(), "");
   ctx.Report("captured_variance_ratio_k800", it.variances().sum() / ex.variances().sum(), "");
 }
 

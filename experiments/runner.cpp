@@ -527,7 +527,15 @@ JobRunInfo ExecuteJob(const Experiment& experiment, const Job& job, const std::s
     return info;
   }
   MakeDirs(fs::path(log_path).parent_path().string());
-  std::ofstream log(log_path, std::ios::trunc);
+  // Appended, not truncated: a job resumed after a kill keeps the log of its earlier attempts.
+  const bool earlier = FileExists(log_path) && fs::file_size(log_path) > 0;
+  std::ofstream log(log_path, std::ios::app);
+  if (earlier) {
+    const std::time_t now = std::time(nullptr);
+    char when[32];
+    std::strftime(when, sizeof(when), "%Y-%m-%d %H:%M:%S", std::localtime(&now));
+    log << "\n=== run again at " << when << " (the lines above are an earlier attempt) ===\n";
+  }
   log << "experiment=" << experiment.name() << "\njob=" << job.hash << "\nseed=" << job.seed
       << "\n";
   for (const auto& [k, v] : job.params) log << k << "=" << v.ToString() << "\n";

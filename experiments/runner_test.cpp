@@ -194,6 +194,19 @@ TEST_CASE(
     if (log.find("fails on purpose") != std::string::npos) found = true;
   }
   CHECK(found);
+  // Run again into the same folder: only the failed job runs, and its log keeps the first attempt
+  // (appended, not truncated).
+  testing::RunResult again =
+      RunHribench("run " + cfg + " --jobs 2 --cache " + d.path + "/c --out " + d.path + "/r");
+  CHECK(again.code == 1);
+  int attempts = 0;
+  for (const auto& e : fs::directory_iterator(d.path + "/r/logs")) {
+    const std::string log = ReadFile(e.path().string());
+    if (log.find("=== run again at ") == std::string::npos) continue;
+    ++attempts;
+    CHECK(log.find("fails on purpose") != log.rfind("fails on purpose"));  // both attempts
+  }
+  CHECK(attempts == 1);
   // --fail-fast with one thread stops scheduling after the failure.
   testing::RunResult f = RunHribench("run " + cfg + " --jobs 1 --fail-fast --cache " + d.path +
                                      "/c2 --out " + d.path + "/r2");
