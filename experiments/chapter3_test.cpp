@@ -100,6 +100,17 @@ TEST_CASE("chapter3 end to end on a tiny generated sequence set") {
   const Table t32 = ReadCsvTable(tmp + "/run1/tables/table_3_2_frame_times.csv");
   CHECK(t32.rows.size() == 3);  // 1, 2, 4 processors
   CHECK(t32.rows[0][t32.ColumnIndex("thesis_ms")].real == Approx(475.2));
+  // Every accuracy table of run1 and of another run are byte-identical (timing tables excepted).
+  const auto same_tables = [&](const std::string& other) {
+    for (const char* t :
+         {"table_3_3_descriptor_cv_accuracy", "table_3_4_selected_descriptors",
+          "table_3_5_same_source_combinations", "table_3_6_different_source_combinations",
+          "table_3_7_3_8_best_results", "figure_3_5_pca_accuracy"}) {
+      INFO(other << ": " << t);
+      CHECK(ReadFile(tmp + "/run1/tables/" + t + ".csv") ==
+            ReadFile(tmp + "/" + other + "/tables/" + t + ".csv"));
+    }
+  };
   // Resume: with the job result gone (a run killed after its last stage), a rerun on the same
   // cache computes no stage (every descriptor, pair and PCA fold evaluation is cached) and gives
   // byte-identical tables.
@@ -115,23 +126,13 @@ TEST_CASE("chapter3 end to end on a tiny generated sequence set") {
   CHECK(reused["ch3_dlc"] >= 1);
   CHECK(reused["ch3_pca_fold"] == 4);
   CHECK(reused["ch3_pca_test"] == 1);
-  for (const char* t :
-       {"table_3_3_descriptor_cv_accuracy", "table_3_4_selected_descriptors",
-        "table_3_5_same_source_combinations", "table_3_6_different_source_combinations",
-        "table_3_7_3_8_best_results", "figure_3_5_pca_accuracy"})
-    CHECK(ReadFile(tmp + "/run1/tables/" + t + ".csv") ==
-          ReadFile(tmp + "/run1b/tables/" + t + ".csv"));
+  same_tables("run1b");
   // A fresh computation with one thread gives byte-identical tables.
   o.out_dir = tmp + "/run2";
   o.cache_dir = tmp + "/cache2";
   o.jobs = 1;
   REQUIRE(RunLocal(o) == 0);
-  for (const char* t :
-       {"table_3_3_descriptor_cv_accuracy", "table_3_4_selected_descriptors",
-        "table_3_5_same_source_combinations", "table_3_6_different_source_combinations",
-        "table_3_7_3_8_best_results", "figure_3_5_pca_accuracy"})
-    CHECK(ReadFile(tmp + "/run1/tables/" + t + ".csv") ==
-          ReadFile(tmp + "/run2/tables/" + t + ".csv"));
+  same_tables("run2");
   // The OISVM as classifier runs the same pipeline (fewer stored vectors, similar accuracy).
   o.overrides = {"params.depth_source=coded", "params.classifier=oisvm"};
   o.out_dir = tmp + "/run3";

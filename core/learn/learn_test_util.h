@@ -21,6 +21,26 @@ inline FeatureMatrix ToyHistograms(const std::vector<int>& labels, const std::ve
   return x;
 }
 
+// A three-class exp-chi2 problem: labels i % 3, class c peaking on bin c of `bins`, training then
+// test histograms drawn from one Rng(seed); kernels with A = mean training chi2.
+struct ToyKernelProblem {
+  std::vector<int> ytr, yte;
+  Matrix k, kt;  // train x train, test x train
+};
+inline ToyKernelProblem ToyKernels(int ntr, int nte, int bins, double noise, uint64_t seed) {
+  Rng rng(seed);
+  ToyKernelProblem p;
+  for (int i = 0; i < ntr; ++i) p.ytr.push_back(i % 3);
+  for (int i = 0; i < nte; ++i) p.yte.push_back(i % 3);
+  const FeatureMatrix xtr = ToyHistograms(p.ytr, {0, 1, 2}, bins, noise, rng);
+  const FeatureMatrix xte = ToyHistograms(p.yte, {0, 1, 2}, bins, noise, rng);
+  const Matrix d = Chi2DistanceMatrix(xtr), dt = Chi2DistanceMatrix(xte, xtr);
+  const double a = MeanPairDistance(d);
+  p.k = ExpChi2Kernel(d, a);
+  p.kt = ExpChi2Kernel(dt, a);
+  return p;
+}
+
 // Fraction of predictions equal to the truth.
 inline double Accuracy(const std::vector<int>& predicted, const std::vector<int>& truth) {
   int ok = 0;

@@ -13,10 +13,6 @@ using namespace hribench;
 using namespace hribench::learn;
 
 namespace {
-FeatureMatrix Toy(const std::vector<int>& labels, const std::vector<int>& peak, int bins,
-                  Rng& rng) {
-  return hribench::learn::testing::ToyHistograms(labels, peak, bins, 0.6, rng);
-}
 double Acc(const std::vector<int>& p, const std::vector<int>& t) {
   return hribench::learn::testing::Accuracy(p, t);
 }
@@ -43,14 +39,7 @@ TEST_CASE("OISVM: linear kernel, known answer") {
 }
 
 TEST_CASE("OISVM on exp-chi2: accurate like C-SVC, with a basis smaller than the training set") {
-  Rng rng(11);
-  std::vector<int> ytr, yte;
-  for (int i = 0; i < 120; ++i) ytr.push_back(i % 3);
-  for (int i = 0; i < 60; ++i) yte.push_back(i % 3);
-  const FeatureMatrix xtr = Toy(ytr, {0, 1, 2}, 6, rng), xte = Toy(yte, {0, 1, 2}, 6, rng);
-  const Matrix d = Chi2DistanceMatrix(xtr), dt = Chi2DistanceMatrix(xte, xtr);
-  const double a = MeanPairDistance(d);
-  const Matrix k = ExpChi2Kernel(d, a), kt = ExpChi2Kernel(dt, a);
+  const auto [ytr, yte, k, kt] = hribench::learn::testing::ToyKernels(120, 60, 6, 0.6, 11);
   OisvmOptions o;
   o.eta = 0.2;  // 32 of 120 training samples in the basis here
   const OneVsAllOisvm m = OneVsAllOisvm::Train(k, ytr, 3, o);

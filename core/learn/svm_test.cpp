@@ -92,14 +92,7 @@ TEST_CASE("SVM rejects bad options") {
 }
 
 TEST_CASE("one-vs-all SVM serialises bit for bit and rejects damaged buffers") {
-  Rng rng(5);
-  std::vector<int> ytr, yte;
-  for (int i = 0; i < 60; ++i) ytr.push_back(i % 3);
-  for (int i = 0; i < 30; ++i) yte.push_back(i % 3);
-  const FeatureMatrix xtr = Toy(ytr, {0, 1, 2}, 6, rng), xte = Toy(yte, {0, 1, 2}, 6, rng);
-  const double a = MeanPairDistance(Chi2DistanceMatrix(xtr));
-  const Matrix k = ExpChi2Kernel(Chi2DistanceMatrix(xtr), a);
-  const Matrix kt = ExpChi2Kernel(Chi2DistanceMatrix(xte, xtr), a);
+  const auto [ytr, yte, k, kt] = hribench::learn::testing::ToyKernels(60, 30, 6, 0.2, 5);
   const OneVsAllSvm svm = OneVsAllSvm::Train(k, ytr, 3, SvmOptions());
   const std::string bytes = svm.Serialize();
   const OneVsAllSvm back = OneVsAllSvm::Deserialize(bytes);
