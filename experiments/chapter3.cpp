@@ -924,20 +924,26 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
   // DLC distance = sum of the parents' chi2 distances (chi2 is additive over dimensions). The
   // parents' matrices are read back from the stage cache; consecutive pairs share parent a, which
   // is read once for the run of pairs.
-  // Stage "ch3_dlc" per pair: the DLC's test margins and model.
+  // Stage "ch3_dlc" per pair: the DLC's test margins and model. Consecutive pairs share parent a,
+  // whose matrices are kept (`parent`) while its pairs are computed; drop_parent frees them.
   size_t held = specs.size();
   DistPair da;
+  auto parent = [&](size_t a) -> const DistPair& {
+    if (held != a) da = distances(a), held = a;
+    return da;
+  };
+  auto drop_parent = [&] { da = DistPair(), held = specs.size(); };
   auto dlc_eval = [&](size_t a, size_t b, TrainedModel* model) {
     StageSpec spec = eval_spec("ch3_dlc", {hist_hash[a], hist_hash[b]});
     spec.params["a"] = Value(specs[a].Name());
     spec.params["b"] = Value(specs[b].Name());
     const Artifact art = ctx.Stage(spec, [&] {
-      if (held != a) da = distances(a), held = a;
+      const DistPair& pa = parent(a);
       Matrix dtr, dte;
       {
         const DistPair db = distances(b);
-        dtr = da.train.cast<double>() + db.train.cast<double>();
-        dte = da.test.cast<double>() + db.test.cast<double>();
+        dtr = pa.train.cast<double>() + db.train.cast<double>();
+        dte = pa.test.cast<double>() + db.test.cast<double>();
       }
       TrainedModel m;
       const std::vector<Evaluation> ev =
@@ -971,7 +977,7 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
     ctx.Log(StrCat("combination ", p + 1, "/", pairs.size(), " ", id_of(a), "+", id_of(b), " (",
                    kinds[p], ")"));
   }
-  da = DistPair(), held = specs.size();  // dlc_eval must not reuse the dropped matrices
+  drop_parent();
   const double t_comb = phase.Seconds();
 
   // ---- per-frame timings on this machine (Tables 3.1, 3.2) ----
@@ -1107,7 +1113,7 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
     if (sa < specs.size() && sb < specs.size()) {
       TrainedModel m;
       const std::vector<Evaluation> ev = dlc_eval(sa, sb, &m);
-      da = DistPair(), held = specs.size();
+      drop_parent();
       const std::vector<int> svs = m.Vectors();
       const int sz = specs[sa].size() + specs[sb].size();
       FeatureMatrix sv_rows(static_cast<Eigen::Index>(svs.size()), sz);

@@ -52,9 +52,8 @@ Pca Pca::Fit(const FeatureMatrix& x, const PcaOptions& options) {
       p.variances_[j] = std::max(0.0, es.eigenvalues()[d - 1 - j]);
     }
   } else {
-    // Gram matrix G = c c^T / (n - 1).
+    // Gram matrix G = c c^T / (n - 1); component j is c^T u_j / |c^T u_j| for its eigenvector u_j.
     const Eigen::Index b = std::min<Eigen::Index>(n, k + std::max<Eigen::Index>(64, k / 4));
-    Eigen::MatrixXd u(n, k);  // Gram eigenvectors, largest first
     const bool iterative =
         options.solver == PcaOptions::Solver::kIterative ||
         (options.solver == PcaOptions::Solver::kAuto && 4 * b <= n);
@@ -62,7 +61,7 @@ Pca Pca::Fit(const FeatureMatrix& x, const PcaOptions& options) {
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es((c * c.transpose()) * norm);
       for (Eigen::Index j = 0; j < k; ++j) {
         p.variances_[j] = std::max(0.0, es.eigenvalues()[n - 1 - j]);
-        u.col(j) = es.eigenvectors().col(n - 1 - j);
+        p.components_.col(j) = c.transpose() * es.eigenvectors().col(n - 1 - j);
       }
     } else {
       // Lower triangle by a rank update (half the products of c c^T), then mirrored.
@@ -79,26 +78,19 @@ Pca Pca::Fit(const FeatureMatrix& x, const PcaOptions& options) {
       const Eigen::MatrixXd t = q.transpose() * (g * q);
       g = Eigen::MatrixXd();
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (t + t.transpose()));
+      Eigen::MatrixXd u(n, k);  // Gram eigenvectors, largest first
       for (Eigen::Index j = 0; j < k; ++j) {
         p.variances_[j] = std::max(0.0, es.eigenvalues()[b - 1 - j]);
         u.col(j) = q * es.eigenvectors().col(b - 1 - j);
       }
-      // Components c^T u_j / |c^T u_j|, all k in one product (one pass over c instead of k).
-      p.components_ = c.transpose() * u;
-      for (Eigen::Index j = 0; j < k; ++j) {
-        const double len = p.components_.col(j).norm();
-        if (len > 0)
-          p.components_.col(j) /= len;
-        else
-          p.components_.col(j).setZero();
-      }
+      p.components_ = c.transpose() * u;  // all k in one pass over c
     }
-    if (!iterative) {  // one product per component, as before the iterative solver existed
-      for (Eigen::Index j = 0; j < k; ++j) {
-        Eigen::VectorXd v = c.transpose() * u.col(j);
-        const double len = v.norm();
-        p.components_.col(j) = len > 0 ? Eigen::VectorXd(v / len) : Eigen::VectorXd::Zero(d);
-      }
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const double len = p.components_.col(j).norm();
+      if (len > 0)
+        p.components_.col(j) /= len;
+      else
+        p.components_.col(j).setZero();
     }
   }
   // Deterministic sign: the largest-magnitude entry of each component is positive.
