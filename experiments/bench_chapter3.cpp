@@ -319,7 +319,8 @@ void PcaBench(BenchContext& ctx) {
   ctx.Report("exact_fit", s_exact, "s");
   ctx.Report("iterative_fit", s_iter, "s");
   ctx.Report("speedup", s_exact / s_iter, "x");
-  ctx.Report("signal_span_projector_difference", (a * a.transpose() - b * b.transpose()).norm(), "");
+  ctx.Report("signal_span_projector_difference", (a * a.transpose() - b * b.transpose()).norm(),
+             "");
   ctx.Report("captured_variance_ratio_k800", it.variances().sum() / ex.variances().sum(), "");
 }
 

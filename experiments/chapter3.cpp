@@ -249,8 +249,8 @@ std::vector<Evaluation> TrainTestBlocks(Matrix d_train, Matrix d_test,
 std::string PackModel(const TrainedModel& m) {
   Matrix head(1, 2);
   head << (m.is_oisvm ? 1.0 : 0.0), m.a;
-  return learn::PackParts({learn::SerializeMatrix(head),
-                           m.is_oisvm ? m.oisvm.Serialize() : m.svm.Serialize()});
+  return learn::PackParts(
+      {learn::SerializeMatrix(head), m.is_oisvm ? m.oisvm.Serialize() : m.svm.Serialize()});
 }
 TrainedModel UnpackModel(const std::string& bytes) {
   const auto parts = learn::UnpackParts(bytes, "chapter3 model", 2);
@@ -765,8 +765,8 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
   // and of every evaluation stage built on it.
   std::vector<std::string> hist_hash(specs.size());
   ParallelFor(specs.size(), threads, [&](size_t s) {
-    hist_hash[s] =
-        Sha256Hex(learn::SerializeMatrix(FeatureMatrix(cat.middleCols(col_off[s], specs[s].size()))));
+    hist_hash[s] = Sha256Hex(
+        learn::SerializeMatrix(FeatureMatrix(cat.middleCols(col_off[s], specs[s].size()))));
   });
   auto distances = [&](size_t s) {
     const FeatureMatrix h = cat.middleCols(col_off[s], specs[s].size());
@@ -880,8 +880,10 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
     cands.push_back(
         {specs[s].Name(), kTypes[specs[s].type], static_cast<double>(specs[s].size()), ms.mean});
     ctx.Log(StrCat("descriptor ", s + 1, "/", specs.size(), " ", specs[s].Name(), ": cv ", ms.mean,
-                   " +- ", ms.std, art.reused ? " (cached)" : StrCat(" (", secs_dist,
-                   " s distances, ", phase.Seconds() - secs_dist, " s SVMs)")));
+                   " +- ", ms.std,
+                   art.reused ? " (cached)"
+                              : StrCat(" (", secs_dist, " s distances, ",
+                                       phase.Seconds() - secs_dist, " s SVMs)")));
     t_single += phase.Seconds() - secs_dist;
   }
   ctx.Log(StrCat("chapter3: one descriptor's distance matrices take ", dist_bytes / 1048576.0,
@@ -1211,24 +1213,24 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
         StageSpec spec = pca_spec("ch3_pca_fold");
         spec.params["fold"] = Value(static_cast<int64_t>(f));
         const Artifact art = ctx.Stage(spec, [&] {
-        const auto tr = eval::FoldTrain(folds, static_cast<int>(f));
-        const auto te = eval::FoldTest(folds, static_cast<int>(f));
-        FeatureMatrix xtr(tr.size(), ctr.cols()), xte(te.size(), ctr.cols());
-        std::vector<int> ytr, yte;
-        for (size_t i = 0; i < tr.size(); ++i)
-          xtr.row(i) = ctr.row(tr[i]), ytr.push_back(y_train[tr[i]]);
-        for (size_t i = 0; i < te.size(); ++i)
-          xte.row(i) = ctr.row(te[i]), yte.push_back(y_train[te[i]]);
-        learn::PcaOptions po;
-        po.components = kmax;
-        const learn::Pca pca = learn::Pca::Fit(xtr, po);
-        const FeatureMatrix ptr = pca.Transform(xtr), pte = pca.Transform(xte);
-        std::vector<int> rows(te.size());
-        for (size_t i = 0; i < te.size(); ++i) rows[i] = static_cast<int>(i);
-        std::vector<double> accs;
-        for (size_t k = 0; k < dims.size(); ++k)
-          accs.push_back(eval_k(ptr, pte, dims[k], ytr, {rows}, {yte})[0]);
-        return PackDoubles(accs);
+          const auto tr = eval::FoldTrain(folds, static_cast<int>(f));
+          const auto te = eval::FoldTest(folds, static_cast<int>(f));
+          FeatureMatrix xtr(tr.size(), ctr.cols()), xte(te.size(), ctr.cols());
+          std::vector<int> ytr, yte;
+          for (size_t i = 0; i < tr.size(); ++i)
+            xtr.row(i) = ctr.row(tr[i]), ytr.push_back(y_train[tr[i]]);
+          for (size_t i = 0; i < te.size(); ++i)
+            xte.row(i) = ctr.row(te[i]), yte.push_back(y_train[te[i]]);
+          learn::PcaOptions po;
+          po.components = kmax;
+          const learn::Pca pca = learn::Pca::Fit(xtr, po);
+          const FeatureMatrix ptr = pca.Transform(xtr), pte = pca.Transform(xte);
+          std::vector<int> rows(te.size());
+          for (size_t i = 0; i < te.size(); ++i) rows[i] = static_cast<int>(i);
+          std::vector<double> accs;
+          for (size_t k = 0; k < dims.size(); ++k)
+            accs.push_back(eval_k(ptr, pte, dims[k], ytr, {rows}, {yte})[0]);
+          return PackDoubles(accs);
         });
         const std::vector<double> accs = UnpackDoubles(art.data, dims.size());
         for (size_t k = 0; k < dims.size(); ++k) cv[k][f] = accs[k];

@@ -37,7 +37,8 @@ std::vector<float> InterleaveFour(const FeatureMatrix& y) {
   const Eigen::Index blocks = (m + 3) / 4;
   std::vector<float> out(static_cast<size_t>(blocks * 4 * dim), 0.f);
   for (Eigen::Index j = 0; j < m; ++j)
-    for (Eigen::Index k = 0; k < dim; ++k) out[static_cast<size_t>((j / 4) * 4 * dim + 4 * k + j % 4)] = y(j, k);
+    for (Eigen::Index k = 0; k < dim; ++k)
+      out[static_cast<size_t>((j / 4) * 4 * dim + 4 * k + j % 4)] = y(j, k);
   return out;
 }
 
@@ -61,7 +62,8 @@ __attribute__((target("avx2"))) void Chi2FourAvx2(const float* x, const float* y
 }
 
 bool UseAvx2() {
-  static const bool use = __builtin_cpu_supports("avx2") && std::getenv("HRIBENCH_NO_AVX2") == nullptr;
+  static const bool use =
+      __builtin_cpu_supports("avx2") && std::getenv("HRIBENCH_NO_AVX2") == nullptr;
   return use;
 }
 
@@ -103,7 +105,8 @@ Matrix Chi2DistanceMatrix(const FeatureMatrix& x, int threads) {
   Matrix d = Matrix::Zero(n, n);
   const std::vector<float> xb = UseAvx2() ? InterleaveFour(x) : std::vector<float>();
   ParallelFor(static_cast<size_t>(n), threads, [&](size_t i) {
-    Chi2Row(x.row(i).data(), x, xb, static_cast<Eigen::Index>(i) + 1, &d, static_cast<Eigen::Index>(i));
+    Chi2Row(x.row(i).data(), x, xb, static_cast<Eigen::Index>(i) + 1, &d,
+            static_cast<Eigen::Index>(i));
   });
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = i + 1; j < n; ++j) d(j, i) = d(i, j);

@@ -141,8 +141,8 @@ std::string OneVsAllOisvm::Serialize() const {
   Matrix basis(static_cast<Eigen::Index>(basis_.size()), 1), bias(1, num_classes());
   for (size_t j = 0; j < basis_.size(); ++j) basis(static_cast<Eigen::Index>(j), 0) = basis_[j];
   for (int c = 0; c < num_classes(); ++c) bias(0, c) = bias_[c];
-  return PackParts(
-      {SerializeMatrix(head), SerializeMatrix(basis), SerializeMatrix(beta_), SerializeMatrix(bias)});
+  return PackParts({SerializeMatrix(head), SerializeMatrix(basis), SerializeMatrix(beta_),
+                    SerializeMatrix(bias)});
 }
 
 OneVsAllOisvm OneVsAllOisvm::Deserialize(const std::string& bytes) {
@@ -152,9 +152,8 @@ OneVsAllOisvm OneVsAllOisvm::Deserialize(const std::string& bytes) {
   OneVsAllOisvm m;
   m.beta_ = DeserializeMatrix(parts[2]);
   const Matrix bias = DeserializeMatrix(parts[3]);
-  if (head.rows() != 1 || head.cols() != 3 || basis.cols() != 1 ||
-      m.beta_.rows() != basis.rows() || m.beta_.cols() != head(0, 2) || bias.rows() != 1 ||
-      bias.cols() != head(0, 2))
+  if (head.rows() != 1 || head.cols() != 3 || basis.cols() != 1 || m.beta_.rows() != basis.rows() ||
+      m.beta_.cols() != head(0, 2) || bias.rows() != 1 || bias.cols() != head(0, 2))
     throw Error("oisvm model: inconsistent sizes");
   m.num_train_ = static_cast<int>(head(0, 0));
   m.max_steps_ = static_cast<int>(head(0, 1));

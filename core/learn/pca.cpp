@@ -54,9 +54,8 @@ Pca Pca::Fit(const FeatureMatrix& x, const PcaOptions& options) {
   } else {
     // Gram matrix G = c c^T / (n - 1); component j is c^T u_j / |c^T u_j| for its eigenvector u_j.
     const Eigen::Index b = std::min<Eigen::Index>(n, k + std::max<Eigen::Index>(64, k / 4));
-    const bool iterative =
-        options.solver == PcaOptions::Solver::kIterative ||
-        (options.solver == PcaOptions::Solver::kAuto && 4 * b <= n);
+    const bool iterative = options.solver == PcaOptions::Solver::kIterative ||
+                           (options.solver == PcaOptions::Solver::kAuto && 4 * b <= n);
     if (!iterative) {
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es((c * c.transpose()) * norm);
       for (Eigen::Index j = 0; j < k; ++j) {

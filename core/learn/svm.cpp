@@ -162,7 +162,8 @@ OneVsAllSvm OneVsAllSvm::Deserialize(const std::string& bytes) {
     for (Eigen::Index i = 1; i < m.rows(); ++i) {
       const int sv = static_cast<int>(m(i, 0));
       if (sv < 0 || sv >= model.num_train_)
-        throw Error(StrCat("svm model: support vector ", sv, " outside [0, ", model.num_train_, ")"));
+        throw Error(
+            StrCat("svm model: support vector ", sv, " outside [0, ", model.num_train_, ")"));
       b.sv.push_back(sv);
       b.coef.push_back(m(i, 1));
     }
