@@ -35,7 +35,9 @@ include_directories(${CMAKE_SOURCE_DIR})
 # Git commit for provenance, read at configure time and refreshed by `make` through the Makefile.
 execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE HRIBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-add_compile_definitions(HRIBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# HRIBENCH_SOURCE_DIR only on the targets that read it (experiments, tests), so the core libraries
+# compile to the same objects in any checkout and ccache (base_dir) shares them between worktrees.
+set(HRIBENCH_SOURCE_DIR_DEF HRIBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 enable_testing()
 # Catch2 v2 main compiled once and shared by every test executable.
@@ -47,6 +49,7 @@ function(hribench_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE hribench_catch_main ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE ${HRIBENCH_SOURCE_DIR_DEF})
   hribench_target_options(${name})
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   # TIMEOUT: a hang (e.g. a parser looping on a hostile header) fails the test instead of CI.

@@ -11,6 +11,7 @@ target_link_libraries(hribench_experiments PUBLIC
   hribench_core_learn hribench_core_eval hribench_core_features3d hribench_core_keypoints3d
   yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(hribench_experiments PUBLIC
+  ${HRIBENCH_SOURCE_DIR_DEF}
   HRIBENCH_GIT_COMMIT="${HRIBENCH_GIT_COMMIT}"
   HRIBENCH_VERSION="${PROJECT_VERSION}")
 hribench_target_options(hribench_experiments)
