@@ -35,7 +35,9 @@
 
 #include "core/cloud/benchmark.h"
 #include "core/cloud/kdtree.h"
+#include "core/cloud/io.h"
 #include "core/eval/matching.h"
+#include "core/eval/sanity.h"
 #include "core/eval/repeatability.h"
 #include "core/features3d/pcl_descriptors.h"
 #include "core/features3d/sbp.h"
@@ -119,12 +121,20 @@ std::string IndicesHash(const std::vector<int>& idx) {
   return h.HexDigest();
 }
 
-// A cloud the job works on: its points, faces (for normal orientation) and content hash.
+// A cloud the job works on: its points, faces and viewpoint (for normal orientation, issue 12:
+// faces when there are any, else towards the viewpoint) and content hash.
 struct Cloud {
   const std::vector<Vector3f>* points = nullptr;
   const std::vector<Eigen::Vector3i>* faces = nullptr;
   std::string hash;
+  Vector3f viewpoint = Vector3f::Zero();
 };
+Cloud SceneCloud(const cloud::BenchmarkScene& s, const std::string& hash) {
+  return {&s.cloud.points, &s.faces, hash, s.viewpoint};
+}
+Cloud ModelCloud(const cloud::BenchmarkModel& m, const std::string& hash) {
+  return {&m.mesh.vertices, &m.mesh.faces, hash, m.viewpoint};
+}
 
 // ---- the experiment -----------------------------------------------------------------------------
 class Chapter5 : public Experiment {
@@ -291,28 +301,95 @@ std::vector<int> StagePclKeypoints(JobContext& ctx, const Cloud& c, const std::s
 }
 
 // PCA normals (PCL) oriented like the mesh's area-weighted face normals when the cloud has faces,
-// else towards the origin (the sensor of a view in camera frame).
+// else towards the cloud's viewpoint (its sensor: the camera of a view in camera frame, a PCD's
+// VIEWPOINT, a Stanford scanner, dataset.layout.viewpoint; cloud::NormalOrientation).
 std::vector<Vector3f> StageNormals(JobContext& ctx, const Cloud& c, double radius) {
+  const bool faces = c.faces && !c.faces->empty();
   StageSpec spec{"normals", {{"radius", Value(radius)}}, {c.hash}, "1"};
-  if (c.faces && !c.faces->empty()) spec.input_hashes.push_back(StrCat("faces", c.faces->size()));
+  if (faces) {
+    spec.input_hashes.push_back(StrCat("faces", c.faces->size()));
+  } else {  // the viewpoint is part of the key (a cloud re-oriented is another artifact)
+    spec.params["viewpoint"] = Value(Value::List{Value(static_cast<double>(c.viewpoint.x())),
+                                                 Value(static_cast<double>(c.viewpoint.y())),
+                                                 Value(static_cast<double>(c.viewpoint.z()))});
+    spec.code_version = "2";
+  }
   const Artifact a = ctx.Stage(spec, [&] {
-    std::vector<Vector3f> n = f3::ComputePclNormals(*c.points, {radius, Vector3f::Zero()});
-    if (c.faces && !c.faces->empty()) {
-      std::vector<Vector3f> fn(c.points->size(), Vector3f::Zero());
-      for (const auto& f : *c.faces) {
-        const Vector3f& a0 = (*c.points)[f[0]];
-        const Vector3f w = ((*c.points)[f[1]] - a0).cross((*c.points)[f[2]] - a0);
-        for (int k = 0; k < 3; ++k) fn[f[k]] += w;
-      }
-      for (size_t i = 0; i < n.size(); ++i)
-        if (n[i].allFinite() && fn[i].dot(n[i]) < 0) n[i] = -n[i];
-    }
+    const std::vector<Vector3f> n = f3::ComputeOrientedNormals(
+        *c.points, c.faces ? *c.faces : std::vector<Eigen::Vector3i>{}, {radius, c.viewpoint});
     Writer w;
     w.Vec(n);
     return std::move(w).str();
   });
   Reader r(a.data);
   return r.Vec<Vector3f>();
+}
+
+// Data sanity (issue 12) of every instance of a scene: median scene-to-model distance, overlap and
+// normal agreement at ground-truth correspondences (eval::MeasureInstanceSanity), with the normals
+// the descriptors use. One stage per scene, keyed by the clouds' content, viewpoints and poses; the
+// normals stages it needs run inside it (only when it is computed). JSON rows, one per instance.
+json StageSanity(JobContext& ctx, const cloud::BenchmarkDataset& ds, size_t si,
+                 const std::string& scene_hash, std::vector<std::string>* model_hash,
+                 double normal_radius) {
+  const cloud::BenchmarkScene& scene = ds.scenes[si];
+  eval::InstanceSanityOptions o;
+  o.mesh_resolution = ds.mesh_resolution;
+  StageSpec spec{"data_sanity",
+                 {{"normal_radius", Value(normal_radius)},
+                  {"box_margin_mr", Value(o.box_margin_mr)},
+                  {"overlap_mr", Value(o.overlap_mr)},
+                  {"correspondence_mr", Value(o.correspondence_mr)},
+                  {"max_samples", Value(static_cast<int64_t>(o.max_samples))},
+                  {"max_median_mr", Value(o.max_median_mr)},
+                  {"min_normal_agreement", Value(o.min_normal_agreement)},
+                  {"mr", Value(o.mesh_resolution)}},
+                 {scene_hash, StrCat(scene.faces.size(), " ", scene.viewpoint.transpose())},
+                 "1"};
+  for (const auto& inst : scene.instances) {
+    const int m = inst.model_index;
+    if ((*model_hash)[m].empty()) (*model_hash)[m] = CloudHash(ds.models[m].mesh.vertices);
+    spec.input_hashes.push_back((*model_hash)[m]);
+    spec.input_hashes.push_back(StrCat(ds.models[m].mesh.faces.size(), " ",
+                                       ds.models[m].viewpoint.transpose(), " ",
+                                       cloud::FormatXf(inst.T_scene_model)));
+  }
+  const Artifact a = ctx.Stage(spec, [&] {
+    const std::vector<Vector3f> sn = StageNormals(ctx, SceneCloud(scene, scene_hash), normal_radius);
+    json rows = json::array();
+    for (const auto& inst : scene.instances) {
+      const auto& model = ds.models[inst.model_index];
+      const std::vector<Vector3f> mn =
+          StageNormals(ctx, ModelCloud(model, (*model_hash)[inst.model_index]), normal_radius);
+      const eval::InstanceSanity r = eval::MeasureInstanceSanity(
+          scene.cloud.points, sn, model.mesh.vertices, mn, inst.T_scene_model, o);
+      rows.push_back({{"scene", scene.name},
+                      {"model", inst.model},
+                      {"points_in_box", r.scene_points_in_box},
+                      {"median_distance_mr", r.median_distance_mr},
+                      {"overlap", r.overlap},
+                      {"correspondences", r.correspondences},
+                      {"normal_agreement", r.normal_agreement},
+                      {"flagged", r.flagged},
+                      {"reason", r.reason}});
+    }
+    return rows.dump();
+  });
+  return json::parse(a.data);
+}
+
+// Which rule oriented the normals of a dataset's scenes and models, e.g. "scenes: faces; models:
+// faces" (cloud::NormalOrientation names).
+std::string NormalRules(const cloud::BenchmarkDataset& ds) {
+  std::set<std::string> sr, mr;
+  for (const auto& s : ds.scenes) sr.insert(cloud::NormalOrientationName(s.normal_orientation));
+  for (const auto& m : ds.models) mr.insert(cloud::NormalOrientationName(m.normal_orientation));
+  auto join = [](const std::set<std::string>& v) {
+    std::string o;
+    for (const auto& x : v) o += (o.empty() ? "" : "+") + x;
+    return o;
+  };
+  return StrCat("scenes: ", join(sr), "; models: ", join(mr));
 }
 
 // Descriptors at cloud indices: SBP codes (bits in `codes`) or PCL real descriptors (`real`).
@@ -470,8 +547,31 @@ json Chapter5::RunJob(JobContext& ctx) const {
     ctx.Log(line);
   }
   const double mr = ds.mesh_resolution;
+  // Data sanity first (issue 12): every (scene, instance), before any detector or descriptor.
+  json sanity = json::array();
+  {
+    const double normal_radius = ctx.Real("params.normals.radius_mr") * mr;
+    std::vector<std::string> model_hash(ds.models.size());
+    size_t flagged = 0;
+    for (size_t si = 0; si < ds.scenes.size(); ++si) {
+      for (json& row : StageSanity(ctx, ds, si, CloudHash(ds.scenes[si].cloud.points), &model_hash,
+                                   normal_radius)) {
+        if (row["flagged"].get<bool>()) {
+          ++flagged;
+          ctx.Log(StrCat("WARNING data sanity: scene ", row["scene"].get<std::string>(), " model ",
+                         row["model"].get<std::string>(), ": ", row["reason"].get<std::string>()));
+        }
+        sanity.push_back(std::move(row));
+      }
+    }
+    ctx.Log(StrCat("data sanity: ", sanity.size(), " instances, ", flagged, " flagged; normals ",
+                   NormalRules(ds), "; mr ", ds.ResolutionUsed()));
+  }
   json out = method.rfind("det_", 0) == 0 ? RunDetector(ctx, ds, method, mr)
                                           : RunDescriptor(ctx, ds, method, mr);
+  out["sanity"] = std::move(sanity);
+  out["normal_orientation"] = NormalRules(ds);
+  out["resolution_used"] = ds.ResolutionUsed();
   out["method"] = method;
   std::string root = ctx.Str("dataset.root");
   while (!root.empty() && root.back() == '/') root.pop_back();
@@ -532,7 +632,7 @@ json Chapter5::RunDetector(JobContext& ctx, const cloud::BenchmarkDataset& ds,
     if (!model_det[m]) {
       model_hash[m] = CloudHash(ds.models[m].mesh.vertices);
       model_det[m] = std::make_unique<Detected>(
-          detect({&ds.models[m].mesh.vertices, &ds.models[m].mesh.faces, model_hash[m]}));
+          detect(ModelCloud(ds.models[m], model_hash[m])));
     }
     return *model_det[m];
   };
@@ -547,7 +647,7 @@ json Chapter5::RunDetector(JobContext& ctx, const cloud::BenchmarkDataset& ds,
   std::vector<std::vector<std::vector<int>>> model_rule_kp(ds.models.size());  // [model][rule]
   for (const auto& scene : ds.scenes) {
     const std::string sh = CloudHash(scene.cloud.points);
-    const Cloud sc{&scene.cloud.points, &scene.faces, sh};
+    const Cloud sc = SceneCloud(scene, sh);
     const Detected sd = detect(sc);
     scene_seconds += sd.seconds;
     scene_points += static_cast<double>(scene.cloud.size());
@@ -708,7 +808,7 @@ json Chapter5::RunDescriptor(JobContext& ctx, const cloud::BenchmarkDataset& ds,
     std::sort(need.begin(), need.end());
     need.erase(std::unique(need.begin(), need.end()), need.end());
     const auto& mverts = ds.models[m].mesh.vertices;
-    const Cloud mc{&mverts, &ds.models[m].mesh.faces, model_hash[m]};
+    const Cloud mc = ModelCloud(ds.models[m], model_hash[m]);
     model_desc[m] = StageDescriptors(ctx, mc, need, method, R, normal_radius, min_nb);
     seconds += model_desc[m].seconds;
     model_row[m].assign(mverts.size(), -1);
@@ -722,7 +822,7 @@ json Chapter5::RunDescriptor(JobContext& ctx, const cloud::BenchmarkDataset& ds,
     const auto& scene_idx = samples[si].scene_idx;
     const auto& gt = samples[si].gt;
     if (scene_idx.empty()) continue;
-    const Cloud sc{&sp, &scene.faces, CloudHash(sp)};
+    const Cloud sc = SceneCloud(scene, CloudHash(sp));
     const Descriptors sd = StageDescriptors(ctx, sc, scene_idx, method, R, normal_radius, min_nb);
     seconds += sd.seconds;
     for (size_t k = 0; k < scene.instances.size(); ++k) {
@@ -886,6 +986,115 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   for (const auto* r : desc)
     if (std::find(datasets.begin(), datasets.end(), (*r)["dataset"]) == datasets.end())
       datasets.push_back((*r)["dataset"]);
+
+  // Data sanity (issue 12): one summary row per (dataset, noise level), the flagged instances in
+  // detail, a loud finding per dataset with flags. Claims measured on a dataset where at least
+  // kSanityGate of the instances are flagged are "not checked" (their numbers would be a verdict
+  // about broken data); below that they carry a caveat.
+  constexpr double kSanityGate = 0.2;
+  std::map<std::string, std::pair<size_t, size_t>> sanity_by_dataset;  // (flagged, instances)
+  std::vector<std::string> sanity_warnings;
+  {
+    Table sum;
+    sum.name = "table_5_data_sanity";
+    sum.title = "Data sanity per dataset and noise level: does each scene agree with its models "
+                "placed by the ground truth?";
+    sum.notes = "Per (scene, model instance), before any detector or descriptor runs: median "
+                "distance of the scene points in the placed model's box to the nearest model "
+                "point (mr), overlap (model points with a scene point within 3 mr) and normal "
+                "agreement (scene vs rotated model normal, dot > 0, at correspondences within "
+                "1 mr; the normals the descriptors use). Flagged: median > 1 mr or agreement < "
+                "80%. normals: the rule that oriented them (faces; towards a PCD VIEWPOINT, the "
+                "Stanford scanner, dataset.layout.viewpoint, or the origin).";
+    sum.columns = {{"dataset", "dataset", 0, ""},
+                   {"noise_mr", "noise", 2, "mr"},
+                   {"instances", "instances", 0, ""},
+                   {"flagged", "flagged", 0, ""},
+                   {"median_distance_mr", "median distance (median)", 3, "mr"},
+                   {"max_median_distance_mr", "median distance (max)", 3, "mr"},
+                   {"overlap", "overlap (median)", 3, ""},
+                   {"normal_agreement", "normal agreement (median)", 3, ""},
+                   {"min_normal_agreement", "normal agreement (min)", 3, ""},
+                   {"normals", "normals", 0, ""},
+                   {"resolution", "mr convention", 0, ""}};
+    Table bad;
+    bad.name = "table_5_data_sanity_flagged";
+    bad.title = "Data sanity: flagged instances (first 40 per dataset)";
+    bad.notes = "Instances that failed the data sanity check, with the reason.";
+    bad.columns = {{"dataset", "dataset", 0, ""},         {"noise_mr", "noise", 2, "mr"},
+                   {"scene", "scene", 0, ""},             {"model", "model", 0, ""},
+                   {"median_distance_mr", "median distance", 3, "mr"},
+                   {"overlap", "overlap", 3, ""},         {"normal_agreement", "normal agreement", 3, ""},
+                   {"reason", "reason", 0, ""}};
+    std::set<std::string> done;
+    auto median = [](std::vector<double> v) {
+      if (v.empty()) return std::nan("");
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    std::map<std::string, size_t> bad_rows;
+    for (const auto* list : {&det, &desc})
+      for (const json* r : *list) {
+        if (!r->contains("sanity")) continue;
+        const std::string d = (*r)["dataset"].get<std::string>();
+        const std::string key = StrCat(d, "|", J(*r, "noise_mr"));
+        if (!done.insert(key).second) continue;
+        std::vector<double> med, ov, agr;
+        size_t flagged = 0;
+        for (const json& row : (*r)["sanity"]) {
+          med.push_back(J(row, "median_distance_mr"));
+          ov.push_back(J(row, "overlap"));
+          if (row["correspondences"].get<int64_t>() > 0) agr.push_back(J(row, "normal_agreement"));
+          if (!row["flagged"].get<bool>()) continue;
+          ++flagged;
+          if (bad_rows[d]++ < 40)
+            bad.AddRow({d, J(*r, "noise_mr"), row["scene"].get<std::string>(),
+                        row["model"].get<std::string>(), J(row, "median_distance_mr"),
+                        J(row, "overlap"), J(row, "normal_agreement"),
+                        row["reason"].get<std::string>()});
+        }
+        const size_t n = (*r)["sanity"].size();
+        sum.AddRow({d, J(*r, "noise_mr"), static_cast<int64_t>(n), static_cast<int64_t>(flagged),
+                    median(med), med.empty() ? std::nan("") : *std::max_element(med.begin(), med.end()),
+                    median(ov), median(agr),
+                    agr.empty() ? std::nan("") : *std::min_element(agr.begin(), agr.end()),
+                    r->value("normal_orientation", ""), r->value("resolution_used", "")});
+        auto& acc = sanity_by_dataset[d];
+        acc.first += flagged;
+        acc.second += n;
+      }
+    if (!sum.rows.empty()) out.tables.push_back(sum);
+    if (!bad.rows.empty()) out.tables.push_back(bad);
+    for (const auto& [d, acc] : sanity_by_dataset) {
+      if (acc.first == 0) continue;
+      sanity_warnings.push_back(StrCat(
+          "**WARNING: data sanity failed on ", d, "**: ", acc.first, " of ", acc.second,
+          " (scene, model) instances disagree with their ground truth (median distance > 1 mr or "
+          "normal agreement < 80%; table_5_data_sanity_flagged). ",
+          static_cast<double>(acc.first) >= kSanityGate * static_cast<double>(acc.second)
+              ? "Claims measured on this dataset are not checked."
+              : "Claims measured on it carry this caveat."));
+    }
+  }
+  // "not checked" reason when a claim's data failed the sanity gate, else "" (and a caveat).
+  auto sanity_gate = [&](const std::vector<const json*>& rs, std::string* caveat) {
+    std::set<std::string> ds_names;
+    for (const auto* r : rs) ds_names.insert((*r)["dataset"].get<std::string>());
+    std::string gate;
+    for (const auto& d : ds_names) {
+      const auto it = sanity_by_dataset.find(d);
+      if (it == sanity_by_dataset.end() || it->second.first == 0) continue;
+      const double frac = static_cast<double>(it->second.first) /
+                          static_cast<double>(it->second.second);
+      const std::string what = StrCat(d, ": ", it->second.first, " of ", it->second.second,
+                                      " instances flagged");
+      if (frac >= kSanityGate)
+        gate += (gate.empty() ? "" : "; ") + what;
+      else if (caveat)
+        *caveat += StrCat(" (caveat: data sanity, ", what, ")");
+    }
+    return gate.empty() ? gate : "not checked: data sanity failed (" + gate + ")";
+  };
 
   // Table: repeatability per configuration.
   Table rep;
@@ -1164,13 +1373,18 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   };
   const double rr_sbp = mean_of(det, "det_sbp", "rrel"), rr_iss = mean_of(det, "det_iss", "rrel"),
                rr_har = mean_of(det, "det_harris", "rrel");
+  std::string det_caveat;
+  const std::string det_gate = sanity_gate(det, &det_caveat);
   if (std::isfinite(rr_sbp) && std::isfinite(rr_iss) && std::isfinite(rr_har)) {
     const double lo = std::min(rr_iss, rr_har) - 0.1, hi = std::max(rr_iss, rr_har) + 0.1;
     out.findings.push_back(StrCat(
         "**\"SBP has similar relative repeatability to ISS and Harris3D\"**: ",
-        (rr_sbp >= lo && rr_sbp <= hi) ? "holds" : (rr_sbp > hi ? "SBP is better" : "does not hold"),
+        !det_gate.empty()             ? det_gate
+        : (rr_sbp >= lo && rr_sbp <= hi) ? "holds"
+        : (rr_sbp > hi ? "SBP is better" : "does not hold"),
         " on our data (mean r_rel SBP ", FormatReal(rr_sbp, 3), ", ISS ", FormatReal(rr_iss, 3),
-        ", Harris3D ", FormatReal(rr_har, 3), "; similar = within 0.1 of the range)."));
+        ", Harris3D ", FormatReal(rr_har, 3), "; similar = within 0.1 of the range)", det_caveat,
+        "."));
     const double ra_sbp = mean_of(det, "det_sbp", "rabs"), ra_iss = mean_of(det, "det_iss", "rabs"),
                  ra_har = mean_of(det, "det_harris", "rabs");
     out.findings.push_back(StrCat("Mean r_abs (keypoints repeatable per pair): SBP ",
@@ -1191,6 +1405,8 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
     const double t = mean_of(desc, m, "time_per_correspondence_ms");
     if (std::isfinite(t)) mean_time[MethodLabel(m)] = t;
   }
+  std::string pr_caveat;
+  const std::string pr_gate = sanity_gate(desc_pr, &pr_caveat);
   if (mean_auc.size() >= 2) {
     std::string best_d;
     double best_a = -1;
@@ -1200,14 +1416,18 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
       if (a > best_a) best_a = a, best_d = d;
     }
     out.findings.push_back(StrCat("**\"SI gives the best precision-recall\"**: ",
-                                  best_d == "SI" ? "holds" : "does not hold (best: " + best_d + ")",
-                                  " ", pr_scope, " (mean AUC ", list, ")."));
+                                  !pr_gate.empty() ? pr_gate
+                                  : best_d == "SI" ? "holds"
+                                                   : "does not hold (best: " + best_d + ")",
+                                  " ", pr_scope, " (mean AUC ", list, ")", pr_caveat, "."));
     if (mean_auc.count("SBP") && mean_auc.count("SHOT") && mean_auc.count("FPFH"))
       out.findings.push_back(StrCat(
           "**\"SBP outperforms FPFH and SHOT\"** (precision-recall): ",
-          mean_auc["SBP"] > mean_auc["SHOT"] && mean_auc["SBP"] > mean_auc["FPFH"] ? "holds"
-                                                                                   : "does not hold",
-          " ", pr_scope, "."));
+          !pr_gate.empty() ? pr_gate
+          : mean_auc["SBP"] > mean_auc["SHOT"] && mean_auc["SBP"] > mean_auc["FPFH"]
+              ? "holds"
+              : "does not hold",
+          " ", pr_scope, pr_caveat, "."));
   }
   if (mean_time.count("SBP") && mean_time.size() >= 2) {
     bool faster = true;
@@ -1230,6 +1450,7 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
                                   " (time per input point: SBP ", tp_sbp, " us, ISS ", tp_iss,
                                   " us, Harris3D ", tp_har, " us)."));
   if (failed) out.findings.push_back(StrCat(failed, " job(s) failed; see the run log."));
+  out.findings.insert(out.findings.begin(), sanity_warnings.begin(), sanity_warnings.end());
   return out;
 }
 

@@ -26,6 +26,11 @@ std::vector<ParamSpec> BenchmarkLayoutParams() {
       p.default_value = Value(f.default_real);
       p.min = f.min;
       p.max = f.max;
+    } else if (f.kind == K::kRealList) {
+      p.type = ParamType::kRealList;
+      p.default_value = Value(Value::List{});
+      p.min = f.min;
+      p.max = f.max;
     } else {
       p.type = f.choices.empty() ? ParamType::kString : ParamType::kEnum;
       p.default_value = Value(f.default_text);
@@ -48,6 +53,8 @@ void ApplyBenchmarkLayoutParams(const ParamMap& params, cloud::BenchmarkLayout* 
         for (const Value& e : it->second.as_list()) v.list.push_back(e.as_string());
       } else if (f.kind == K::kReal) {
         v.real = it->second.as_real();
+      } else if (f.kind == K::kRealList) {
+        for (const Value& e : it->second.as_list()) v.reals.push_back(e.as_real());
       } else {
         v.text = it->second.as_string();
       }

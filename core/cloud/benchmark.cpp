@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "core/cloud/io.h"
 #include "core/cloud/kdtree.h"
@@ -32,6 +33,22 @@ SceneConfigFormat ParseSceneConfigFormat(const std::string& name) {
   if (name == "tombari_ini") return SceneConfigFormat::kTombariIni;
   if (name == "hribench") return SceneConfigFormat::kHribench;
   throw Error(StrCat("unknown scene config format '", name, "', expected tombari_ini or hribench"));
+}
+
+const char* NormalOrientationName(NormalOrientation o) {
+  switch (o) {
+    case NormalOrientation::kFaces:
+      return "faces";
+    case NormalOrientation::kPcdViewpoint:
+      return "pcd_viewpoint";
+    case NormalOrientation::kStanfordScan:
+      return "stanford_scan";
+    case NormalOrientation::kLayoutViewpoint:
+      return "layout_viewpoint";
+    case NormalOrientation::kOrigin:
+      return "origin";
+  }
+  return "?";
 }
 
 std::string BenchmarkPatterns::Check() const {
@@ -109,14 +126,38 @@ std::string BenchmarkPatterns::Check() const {
   }
   if (!(noise_mr >= 0) || !std::isfinite(noise_mr))
     return StrCat(P, "noise_mr: expected a finite number >= 0, got ", noise_mr);
+  return CheckViewpoint();
+}
+
+std::string BenchmarkPatterns::CheckViewpoint() const {
+  if (viewpoint.empty()) return "";
+  if (viewpoint.size() != 3)
+    return StrCat(field_prefix, "viewpoint: expected [x, y, z] (3 numbers) or [], got ",
+                  viewpoint.size(), " numbers");
+  for (double v : viewpoint)
+    if (!std::isfinite(v))
+      return StrCat(field_prefix, "viewpoint: expected finite numbers, got ", v);
   return "";
 }
 
 std::string BenchmarkLayout::Check() const {
   if (root.empty()) return "root: expected the dataset folder, got an empty path";
-  if (use_patterns) {
+  if (use_stanford) {
+    const std::string& P = patterns.field_prefix;
+    if (stanford.conf.empty())
+      return StrCat(P, "conf: expected the .conf file of the range scans (relative to the root)");
+    if (stanford.partners < 1)
+      return StrCat(P, "partners: expected an integer >= 1, got ", stanford.partners);
+    if (!(stanford.min_pair_overlap >= 0 && stanford.min_pair_overlap <= 1))
+      return StrCat(P, "min_pair_overlap: expected a fraction in [0, 1], got ",
+                    stanford.min_pair_overlap);
+    const std::string e = patterns.CheckViewpoint();
+    if (!e.empty()) return e;
+  } else if (use_patterns) {
     const std::string e = patterns.Check();
     if (!e.empty()) return e;
+  } else if (const std::string e = patterns.CheckViewpoint(); !e.empty()) {
+    return e;
   } else if (index_file.empty() && scene_config_dir.empty()) {
     return "index_file / scene_config_dir: expected at least one of them to be set";
   }
@@ -143,10 +184,11 @@ std::vector<BenchmarkLayoutField> BenchmarkLayoutFields() {
                   const char* doc) {
     f.push_back({name, K::kText, std::move(def), 0, 0, 0, std::move(choices), doc});
   };
-  text("mode", "hribench", {"hribench", "patterns"},
+  text("mode", "hribench", {"hribench", "patterns", "stanford"},
        "hribench: index.json + hribench scene configs (generator output); patterns: a copy of the "
        "real benchmark found through the other dataset.layout.* patterns (configs/datasets/"
-       "tombari-real.yaml)");
+       "tombari-real.yaml); stanford: Stanford range scans listed by a .conf (conf, "
+       "reconstruction, min_pair_overlap; configs/datasets/stanford-scans.yaml)");
   text("models", P.models, {},
        "without scene configs: model files, {model} = name, e.g. '3D models/Stanford/{model}.ply'");
   text("scenes", P.scenes, {},
@@ -187,6 +229,43 @@ std::vector<BenchmarkLayoutField> BenchmarkLayoutFields() {
                100,
                {},
                "noise sigma (mr) of scenes whose patterns have no {noise} (real sensor data: 0)"});
+  f.push_back({"viewpoint",
+               K::kRealList,
+               "",
+               0,
+               -1e9,
+               1e9,
+               {},
+               "sensor position [x, y, z] (scene units) that normals of clouds without faces are "
+               "oriented towards; []: a PCD's VIEWPOINT header, the scanner for Stanford scans, "
+               "else the origin (a view in camera frame). Meshes keep their face orientation"});
+  text("conf", L.stanford.conf, {},
+       "mode stanford: the .conf (camera/mesh/bmesh lines) listing the range scans and their "
+       "poses, relative to dataset.root, e.g. 'dragon_side/dragonSideRight.conf'");
+  text("reconstruction", L.stanford.reconstruction, {},
+       "mode stanford: a model (mesh or cloud, .ply/.off/.pcd) in the .conf's common frame; "
+       "every scan is then a scene of it; empty: scan-vs-scan pairs");
+  f.push_back({"min_pair_overlap",
+               K::kReal,
+               "",
+               L.stanford.min_pair_overlap,
+               0,
+               1,
+               {},
+               "mode stanford, scan pairs: least measured overlap (fraction of the model scan's "
+               "sampled points within 3 mr of the scene scan) for a pair to be a scene"});
+  f.push_back({"partners",
+               K::kReal,
+               "",
+               static_cast<double>(L.stanford.partners),
+               1,
+               100,
+               {},
+               "mode stanford, scan pairs: each scan is the scene of this many best-overlapping "
+               "other scans (1: its nearest neighbour in the turntable sequence)"});
+  text("pose_convention", "transposed", {"transposed", "as_is"},
+       "mode stanford: bmesh poses as p_common = R(q)^T p + t (transposed, what the Stanford "
+       "data fit) or R(q) p + t (as_is)");
   text("resolution", MeshResolutionMethodName(L.resolution_method), MeshResolutionMethodNames(),
        "mesh resolution (mr) convention for models and scenes (thesis 5.1.4: mean edge length)");
   f.push_back({"min_overlap",
@@ -206,9 +285,26 @@ namespace {
 void SetField(const std::string& name, const BenchmarkLayoutValue& v, BenchmarkLayout* L) {
   BenchmarkPatterns& P = L->patterns;
   if (name == "mode") {
-    if (v.text != "hribench" && v.text != "patterns")
-      throw Error(StrCat("expected hribench or patterns, got '", v.text, "'"));
+    if (v.text != "hribench" && v.text != "patterns" && v.text != "stanford")
+      throw Error(StrCat("expected hribench, patterns or stanford, got '", v.text, "'"));
     L->use_patterns = v.text == "patterns";
+    L->use_stanford = v.text == "stanford";
+  } else if (name == "viewpoint") {
+    P.viewpoint = v.reals;
+  } else if (name == "conf") {
+    L->stanford.conf = v.text;
+  } else if (name == "reconstruction") {
+    L->stanford.reconstruction = v.text;
+  } else if (name == "min_pair_overlap") {
+    L->stanford.min_pair_overlap = v.real;
+  } else if (name == "partners") {
+    if (v.real != std::floor(v.real)) throw Error(StrCat("expected an integer, got ", v.real));
+    L->stanford.partners = static_cast<int>(v.real);
+  } else if (name == "pose_convention") {
+    if (v.text != "transposed" && v.text != "as_is")
+      throw Error(StrCat("expected transposed or as_is, got '", v.text, "'"));
+    L->stanford.pose = v.text == "as_is" ? StanfordPoseConvention::kRotationAsIs
+                                         : StanfordPoseConvention::kTransposed;
   } else if (name == "models") {
     P.models = v.text;
   } else if (name == "scenes") {
@@ -264,7 +360,21 @@ std::string BenchmarkDataset::Summary() const {
   }
   return StrCat(name, ": ", models.size(), " models, ", scenes.size(), " scenes, ", inst,
                 " instances, ", pts, " scene points, mr ", mesh_resolution, " (",
-                MeshResolutionMethodName(resolution_method), ")");
+                ResolutionUsed(), ")");
+}
+
+std::string BenchmarkDataset::ResolutionUsed() const {
+  const std::string asked = MeshResolutionMethodName(resolution_method);
+  if (resolution_method != MeshResolutionMethod::kMeanEdgeLength) return asked;
+  size_t without = 0;
+  for (const auto& m : models) without += m.mesh.faces.empty() ? 1 : 0;
+  if (without == 0) return asked;
+  if (without == models.size())
+    return StrCat(MeshResolutionMethodName(MeshResolutionMethod::kMeanNearestNeighbour),
+                  " (models have no faces; ", asked, " was asked for)");
+  return StrCat("mixed: ", asked, " for models with faces, ",
+                MeshResolutionMethodName(MeshResolutionMethod::kMeanNearestNeighbour), " for the ",
+                without, " without");
 }
 
 namespace {
@@ -678,11 +788,29 @@ double InstanceOverlap(const std::vector<Eigen::Vector3f>& V, const Rigid3d& T_s
   return static_cast<double>(hit) / static_cast<double>(n);
 }
 
+void OrientNormals(const BenchmarkPatterns& P, bool has_faces,
+                   const std::optional<Eigen::Vector3f>& file_viewpoint, NormalOrientation* rule,
+                   Eigen::Vector3f* viewpoint) {
+  *viewpoint = Eigen::Vector3f::Zero();
+  if (has_faces) {
+    *rule = NormalOrientation::kFaces;
+  } else if (file_viewpoint) {
+    *rule = NormalOrientation::kPcdViewpoint;
+    *viewpoint = *file_viewpoint;
+  } else if (P.viewpoint.size() == 3) {
+    *rule = NormalOrientation::kLayoutViewpoint;
+    *viewpoint = Eigen::Vector3d(P.viewpoint[0], P.viewpoint[1], P.viewpoint[2]).cast<float>();
+  } else {
+    *rule = NormalOrientation::kOrigin;
+  }
+}
+
 BenchmarkDataset LoadBenchmark(const BenchmarkLayout& L) {
   const std::string err = L.Check();
   if (!err.empty()) throw Error(StrCat("benchmark layout ", L.name, ": ", err));
   if (!fs::is_directory(L.root))
     throw Error(StrCat("benchmark layout ", L.name, ": root '", L.root, "' is not a folder"));
+  if (L.use_stanford) return internal::LoadStanfordBenchmark(L);
   BenchmarkDataset ds;
   ds.name = L.name;
   ds.root = L.root;
@@ -737,6 +865,8 @@ BenchmarkDataset LoadBenchmark(const BenchmarkLayout& L) {
     m.mesh = std::move(r.mesh);
     m.mesh.name = name;
     m.dropped_nan = r.dropped_nan;
+    OrientNormals(L.patterns, !m.mesh.faces.empty(), r.viewpoint, &m.normal_orientation,
+                  &m.viewpoint);
     if (m.mesh.vertices.size() < 2)
       throw Error(StrCat(file, ": model has fewer than 2 valid vertices"));
     m.mesh_resolution = MeshResolution(m.mesh, L.resolution_method);
@@ -759,6 +889,7 @@ BenchmarkDataset LoadBenchmark(const BenchmarkLayout& L) {
     s.dropped_nan = c.dropped_nan;
     s.cloud = std::move(c.cloud);
     s.faces = std::move(c.faces);
+    OrientNormals(L.patterns, !s.faces.empty(), c.viewpoint, &s.normal_orientation, &s.viewpoint);
     if (s.cloud.organised()) {  // organised PCD: the benchmark wants valid points only
       PointCloud dense;
       for (size_t i = 0; i < s.cloud.size(); ++i) {

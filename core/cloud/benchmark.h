@@ -43,12 +43,14 @@
 // pattern with those names as defaults in the YAML, not a hard-coded form.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/cloud/path_pattern.h"
 #include "core/cloud/resolution.h"
+#include "core/cloud/stanford.h"
 #include "core/cloud/types.h"
 
 namespace hribench::cloud {
@@ -90,10 +92,39 @@ struct BenchmarkPatterns {
   double noise_mr = 0.0;     // noise level (mr) of scenes whose patterns have no {noise}: real
                              // sensor data (Laser Scanner, Space Time, Kinect) has no added noise
   std::string field_prefix;  // prepended to field names in messages, e.g. "dataset.layout."
+  // Sensor position (scene units) that normals of clouds without faces are oriented towards
+  // (issue 12): empty = the per-format rule (PCD VIEWPOINT, Stanford scan frame), else the
+  // origin. Applies to every layout, also the hribench one (set through dataset.layout.viewpoint).
+  std::vector<double> viewpoint;
 
   // Returns "" when valid, else "<prefix>FIELD: expected ..." (STYLE 3).
   std::string Check() const;
+  std::string CheckViewpoint() const;  // the viewpoint field only (every layout mode)
 };
+
+// Stanford range-scan layout (core/cloud/stanford.h): one .conf with range images and their poses.
+// Scan-vs-scan (no reconstruction): each scan, in .conf order, is the scene of the `partners`
+// other scans that overlap it most (measured: InstanceOverlap of the model scan moved into the
+// scene scan, radius overlap_radius_mr), if at least min_pair_overlap, skipping a pair already
+// taken the other way round; one scene per pair ("<scene>~<model>"). Scan-vs-model (a
+// reconstruction in the common frame is given): every scan is a scene with that one model.
+struct StanfordLayout {
+  std::string conf;            // .conf file, relative to BenchmarkLayout::root
+  std::string reconstruction;  // optional model mesh/cloud in the .conf's common frame
+  double min_pair_overlap = 0.3;
+  int partners = 1;
+  StanfordPoseConvention pose = StanfordPoseConvention::kTransposed;
+};
+
+// How a cloud's normals are oriented (issue 12), as the report names it.
+enum class NormalOrientation {
+  kFaces,          // like the mesh's area-weighted face normals (meshes keep their orientation)
+  kPcdViewpoint,   // towards the VIEWPOINT of the PCD header
+  kStanfordScan,   // towards the scanner of a Stanford range image (StanfordScanViewpoint)
+  kLayoutViewpoint,  // towards dataset.layout.viewpoint
+  kOrigin,         // towards the origin (a view in camera frame; the default for other clouds)
+};
+const char* NormalOrientationName(NormalOrientation o);  // "faces", "pcd_viewpoint", ...
 
 // Where a dataset lives and how to check it. Filled from a dataset YAML in experiments/.
 struct BenchmarkLayout {
@@ -105,6 +136,9 @@ struct BenchmarkLayout {
   // Pattern layout instead of index / scene configs (way 2 at the top of this file).
   bool use_patterns = false;
   BenchmarkPatterns patterns;
+  // Stanford range-scan layout instead (core/cloud/stanford.h); patterns.viewpoint still applies.
+  bool use_stanford = false;
+  StanfordLayout stanford;
   std::vector<double> noise_levels_mr;  // load only scenes with these noise levels; empty = all
   size_t max_scenes = 0;                // 0 = all; else the first N (in index/sorted order)
   // Mesh resolution convention used for models and scenes (thesis 5.1.4: mean edge length).
@@ -129,11 +163,12 @@ struct BenchmarkLayout {
 // use_patterns), every BenchmarkPatterns field but field_prefix, resolution (resolution_method)
 // and min_overlap.
 struct BenchmarkLayoutField {
-  enum class Kind { kText, kTextList, kReal };
+  enum class Kind { kText, kTextList, kReal, kRealList };
   std::string name;  // "scenes"
   Kind kind = Kind::kText;
   std::string default_text;                   // kText
-  double default_real = 0, min = 0, max = 0;  // kReal: default and inclusive range
+  double default_real = 0, min = 0, max = 0;  // kReal: default and inclusive range (also each
+                                              // element of kRealList, whose default is [])
   std::vector<std::string> choices;           // kText with a fixed set of values; empty = free text
   std::string doc;                            // meaning, placeholders, example
 };
@@ -143,6 +178,7 @@ struct BenchmarkLayoutValue {
   std::string text;
   std::vector<std::string> list;
   double real = 0;
+  std::vector<double> reals;  // kRealList
 };
 // Sets field `name` of `layout`; throws hribench::Error naming the field on an unknown name or
 // an invalid choice. (Patterns themselves are checked by BenchmarkLayout::Check.)
@@ -156,6 +192,10 @@ struct BenchmarkModel {
   Mesh mesh;               // full model (vertices + faces; faces may be empty for point models)
   size_t dropped_nan = 0;  // NaN vertices removed on load
   double mesh_resolution = 0.0;  // with BenchmarkLayout::resolution_method, in model units
+  // Normals of models without faces (scans used as models) are oriented towards `viewpoint`
+  // (model frame); meshes by their faces.
+  NormalOrientation normal_orientation = NormalOrientation::kFaces;
+  Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();
 };
 
 // A model's instance in a scene: p_scene = T_scene_model * p_model.
@@ -178,6 +218,10 @@ struct BenchmarkScene {
   size_t dropped_nan = 0;              // NaN points removed on load
   double mesh_resolution = 0.0;        // of the scene itself (faces -> edges, else NN distance)
   std::vector<BenchmarkInstance> instances;
+  // Normals: by the faces when there are any, else towards `viewpoint` (scene frame), by the rule
+  // `normal_orientation` says (BenchmarkPatterns::viewpoint, the PCD header, the scan frame).
+  NormalOrientation normal_orientation = NormalOrientation::kOrigin;
+  Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();
 };
 
 struct BenchmarkDataset {
@@ -191,8 +235,12 @@ struct BenchmarkDataset {
 
   // Index into `models` or -1.
   int FindModel(const std::string& name) const;
-  // One line: "random_views: 6 models, 36 scenes, 123456 points, mr 0.0021 (mean_edge_length)".
+  // One line: "random_views: 6 models, 36 scenes, 123456 points, mr 0.0021 (mean_edge_length)";
+  // says when models without faces used the nearest-neighbour distance instead.
   std::string Summary() const;
+  // The resolution convention actually used: resolution_method, or "mean_nn_distance" when it
+  // asked for edges and no model has faces, or "mixed" when only some have.
+  std::string ResolutionUsed() const;
 };
 
 // A parsed scene config (format at the top of this file); paths as written (root-relative).
@@ -241,5 +289,16 @@ double InstanceOverlap(const std::vector<Eigen::Vector3f>& model_vertices,
 // on a pattern that matches nothing (with the folder where the search stopped), a listed noise
 // level without scenes, two model files with one name, or a scene without any ground truth.
 BenchmarkDataset LoadBenchmark(const BenchmarkLayout& layout);
+
+// Normal orientation rule of a cloud (faces first, then the file's viewpoint, then
+// patterns.viewpoint, then the origin); used by every loader.
+void OrientNormals(const BenchmarkPatterns& patterns, bool has_faces,
+                   const std::optional<Eigen::Vector3f>& file_viewpoint, NormalOrientation* rule,
+                   Eigen::Vector3f* viewpoint);
+
+namespace internal {
+// The Stanford layout (stanford.cpp), called by LoadBenchmark after the common checks.
+BenchmarkDataset LoadStanfordBenchmark(const BenchmarkLayout& layout);
+}  // namespace internal
 
 }  // namespace hribench::cloud

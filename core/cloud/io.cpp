@@ -700,7 +700,23 @@ MeshReadResult ReadMesh(const std::string& path) {
   const std::string ext = Ext(path);
   if (ext == ".off") return ReadOff(path);
   if (ext == ".ply") return ReadPly(path);
-  throw Error(StrCat(path, ": unknown mesh extension '", ext, "', expected .off or .ply"));
+  if (ext == ".pcd") {  // a point model (issue 12): vertices only, organised NaN pixels dropped
+    CloudReadResult c = ReadPcd(path);
+    MeshReadResult m;
+    m.mesh.name = std::filesystem::path(path).stem().string();
+    for (size_t i = 0; i < c.cloud.size(); ++i) {
+      if (!c.cloud.points[i].allFinite()) continue;
+      m.mesh.vertices.push_back(c.cloud.points[i]);
+      if (c.cloud.has_normals()) m.normals.push_back(c.cloud.normals[i]);
+      if (c.cloud.has_colors()) m.mesh.vertex_colors.push_back(c.cloud.colors[i]);
+    }
+    m.dropped_nan = c.dropped_nan;
+    m.format = c.format;
+    m.viewpoint = c.viewpoint;
+    return m;
+  }
+  throw Error(
+      StrCat(path, ": unknown mesh extension '", ext, "', expected .off, .ply or .pcd"));
 }
 
 CloudReadResult ReadCloud(const std::string& path) {

@@ -10,6 +10,7 @@
 // Writers are deterministic (same data -> same bytes) and atomic (WriteFileAtomic).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -24,6 +25,7 @@ struct MeshReadResult {
   size_t dropped_faces = 0;  // faces removed because they used such a vertex or were degenerate
                              // (repeated index)
   std::string format;        // "off", "coff", "ply-ascii", "ply-binary_little_endian", ...
+  std::optional<Eigen::Vector3f> viewpoint;  // PCD models: as CloudReadResult::viewpoint
 };
 
 struct CloudReadResult {
@@ -31,6 +33,9 @@ struct CloudReadResult {
   size_t dropped_nan = 0;  // non-finite points removed (unorganised) or present (organised)
   std::vector<Eigen::Vector3i> faces;  // when the file was a mesh (OFF/PLY with faces)
   std::string format;
+  // Sensor position in the cloud's frame from a PCD header's VIEWPOINT (only when it is not the
+  // identity PCL writes by default).
+  std::optional<Eigen::Vector3f> viewpoint;
 };
 
 // --- OFF / COFF / NOFF (ASCII). Polygons with more than 3 vertices are split into fans. Vertex
@@ -66,7 +71,8 @@ PcdFormat ParsePcdFormat(const std::string& name);
 void WritePcd(const std::string& path, const PointCloud& cloud,
               PcdFormat format = PcdFormat::kBinary);
 
-// --- Any mesh (.off, .ply) or cloud (.pcd, .off, .ply), by extension (case-insensitive).
+// --- Any mesh (.off, .ply, or .pcd: points only, no faces) or cloud (.pcd, .off, .ply), by
+// extension (case-insensitive). A PCD model keeps its NaN-free points as vertices.
 MeshReadResult ReadMesh(const std::string& path);
 CloudReadResult ReadCloud(const std::string& path);
 

@@ -224,7 +224,7 @@ TEST_CASE("Files on disk: Read* dispatch by extension, unknown extensions are re
   const CloudReadResult c = ReadCloud(dir + "/m.off");
   CHECK(c.cloud.size() == 50);
   CHECK(c.faces.size() == m.faces.size());
-  CHECK_THROWS_WITH(ReadMesh(dir + "/m.stl"), Contains("expected .off or .ply"));
+  CHECK_THROWS_WITH(ReadMesh(dir + "/m.stl"), Contains("expected .off, .ply or .pcd"));
   CHECK_THROWS_WITH(ReadMesh(dir + "/missing.off"), Contains("missing.off"));
 }
 
@@ -249,4 +249,28 @@ TEST_CASE("PLY: a binary element without properties and a huge count is skipped 
   const auto r = ParsePly(ply, "junk.ply");  // Before the fix: a hang (ctest TIMEOUT fails it).
   REQUIRE(r.mesh.vertices.size() == 1);
   CHECK(r.mesh.vertices[0].z() == 3.0);
+}
+
+TEST_CASE("PCD: VIEWPOINT gives the sensor position; a PCD loads as a point model") {
+  const std::string dir = (std::filesystem::temp_directory_path() / "hribench_io_vp").string();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  PointCloud c;
+  c.points = {{0, 0, 1}, {0.1f, 0, 1}, {0, 0.1f, 1}};
+  WritePcd(dir + "/default.pcd", c);  // PCL writes the identity VIEWPOINT: no information
+  CHECK_FALSE(ReadPcd(dir + "/default.pcd").viewpoint.has_value());
+  WriteFileAtomic(dir + "/vp.pcd",
+                  "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                  "WIDTH 3\nHEIGHT 1\nVIEWPOINT 1 2 3 1 0 0 0\nPOINTS 3\nDATA ascii\n"
+                  "0 0 1\n0.1 0 1\nnan nan nan\n");
+  const CloudReadResult r = ReadPcd(dir + "/vp.pcd");
+  REQUIRE(r.viewpoint.has_value());
+  CHECK(*r.viewpoint == Eigen::Vector3f(1, 2, 3));
+  const MeshReadResult m = ReadMesh(dir + "/vp.pcd");
+  CHECK(m.mesh.vertices.size() == 2);  // the NaN point dropped
+  CHECK(m.mesh.faces.empty());
+  CHECK(m.dropped_nan == 1);
+  CHECK(m.mesh.name == "vp");
+  REQUIRE(m.viewpoint.has_value());
+  std::filesystem::remove_all(dir);
 }

@@ -24,6 +24,7 @@ struct PcdHeader {
   long long width = -1, height = -1, points = -1;
   std::string data;
   size_t data_offset = 0;
+  bool viewpoint = false;  // a VIEWPOINT line was present
 };
 
 void SplitWs(std::string_view line, std::vector<std::string>* out) {
@@ -62,7 +63,11 @@ PcdHeader ValidateHeader(const std::string& bytes, const std::string& path) {
     SplitWs(line, &t);
     if (t.empty() || t[0][0] == '#') continue;
     const std::string& key = t[0];
-    if (key == "VERSION" || key == "VIEWPOINT") continue;
+    if (key == "VERSION") continue;
+    if (key == "VIEWPOINT") {
+      h.viewpoint = true;
+      continue;
+    }
     if (key == "FIELDS" || key == "COLUMNS") {
       h.fields.assign(t.begin() + 1, t.end());
     } else if (key == "SIZE") {
@@ -218,6 +223,11 @@ CloudReadResult ReadPcd(const std::string& path) {
   }
   CloudReadResult out;
   out.format = "pcd-" + h.data;
+  // VIEWPOINT tx ty tz qw qx qy qz: the sensor's pose in the cloud's frame (PCL's sensor_origin_).
+  // PCL writes the identity by default, which carries no information: only a non-zero position
+  // counts as a viewpoint (the loader then orients normals towards it, issue 12).
+  if (h.viewpoint && origin.head<3>().allFinite() && origin.head<3>().squaredNorm() > 0)
+    out.viewpoint = Eigen::Vector3f(origin.head<3>());
   pcl::PointCloud<pcl::PointXYZ> xyz;
   pcl::fromPCLPointCloud2(blob, xyz);
   const bool has_n = FieldIndex(h, "normal_x") >= 0 && FieldIndex(h, "normal_y") >= 0 &&

@@ -135,6 +135,28 @@ std::vector<Eigen::Vector3f> ComputePclNormals(const std::vector<Eigen::Vector3f
   return n;
 }
 
+std::vector<Eigen::Vector3f> ComputeOrientedNormals(const std::vector<Eigen::Vector3f>& points,
+                                                    const std::vector<Eigen::Vector3i>& faces,
+                                                    const PclNormalOptions& options) {
+  PclNormalOptions o = options;
+  if (!faces.empty()) o.viewpoint = Eigen::Vector3f::Zero();  // then flipped by the faces
+  std::vector<Eigen::Vector3f> n = ComputePclNormals(points, o);
+  if (faces.empty()) return n;
+  std::vector<Eigen::Vector3f> fn(points.size(), Eigen::Vector3f::Zero());
+  for (const auto& f : faces) {
+    for (int k = 0; k < 3; ++k)
+      if (f[k] < 0 || static_cast<size_t>(f[k]) >= points.size())
+        throw Error(StrCat("oriented normals: face index ", f[k], " out of range (", points.size(),
+                           " points)"));
+    const Eigen::Vector3f& a0 = points[f[0]];
+    const Eigen::Vector3f w = (points[f[1]] - a0).cross(points[f[2]] - a0);
+    for (int k = 0; k < 3; ++k) fn[f[k]] += w;
+  }
+  for (size_t i = 0; i < n.size(); ++i)
+    if (n[i].allFinite() && fn[i].dot(n[i]) < 0) n[i] = -n[i];
+  return n;
+}
+
 RealDescriptors ComputePclDescriptors(const std::vector<Eigen::Vector3f>& points,
                                       const std::vector<Eigen::Vector3f>& normals,
                                       const std::vector<int>& keypoints,

@@ -63,6 +63,14 @@ struct PclNormalOptions {
 std::vector<Eigen::Vector3f> ComputePclNormals(const std::vector<Eigen::Vector3f>& points,
                                                const PclNormalOptions& options);
 
+// PCA normals (ComputePclNormals) oriented consistently (issue 12): like the mesh's area-weighted
+// face normals at each vertex when `faces` is non-empty (meshes keep their orientation), else
+// towards `options.viewpoint` (the cloud's sensor). What every Chapter 5 descriptor and the data
+// sanity check use.
+std::vector<Eigen::Vector3f> ComputeOrientedNormals(const std::vector<Eigen::Vector3f>& points,
+                                                    const std::vector<Eigen::Vector3i>& faces,
+                                                    const PclNormalOptions& options);
+
 // Descriptors at the cloud points `keypoints` (indices into points; PCL's setIndices, the whole
 // cloud is the search surface). `normals` are the cloud's (ComputePclNormals). One thread.
 // Throws hribench::Error on an out-of-range index or mismatched normals.
