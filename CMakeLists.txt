@@ -103,3 +103,5 @@ add_subdirectory(core/eval)
 add_subdirectory(core/features3d)
 add_subdirectory(core/keypoints3d)
 add_subdirectory(experiments)
+# Independent reference programs (PCL only, none of core/ or experiments/) and their tests.
+add_subdirectory(tests/reference)

@@ -83,10 +83,14 @@ Edition EditionFromName(const std::string& name) {
   throw Error(StrCat("unknown ImageCLEF edition '", name, "': expected one of 2012, 2013"));
 }
 
+// The real RobotVision@ImageCLEF 2012 ground truth and run files spell the video-conference room
+// "VisioConference" (as 2013 does); the thesis's Table 2.1 prints "Video Conference". The real
+// spelling is the category name (and what generated data write); "VideoConference" is accepted
+// as an alias in 2012 (older generated data, the thesis's spelling).
 const std::vector<std::string>& Categories(Edition e) {
   static const std::vector<std::string> k2012 = {
       "Corridor",        "ElevatorArea",    "PrinterRoom",   "LoungeArea", "ProfessorOffice",
-      "StudentOffice",   "VideoConference", "TechnicalRoom", "Toilet"};
+      "StudentOffice",   "VisioConference", "TechnicalRoom", "Toilet"};
   static const std::vector<std::string> k2013 = {
       "Corridor",  "Hall",      "ProfessorOffice", "StudentOffice",   "TechnicalRoom",
       "Toilet",    "Secretary", "VisioConference", "Warehouse",       "ElevatorArea"};
@@ -95,7 +99,9 @@ const std::vector<std::string>& Categories(Edition e) {
 
 int CategoryIndex(Edition e, const std::string& name) {
   const auto& c = Categories(e);
-  const auto it = std::find(c.begin(), c.end(), name);
+  const std::string& n =
+      (e == Edition::k2012 && name == "VideoConference") ? c[6] : name;  // alias, see above
+  const auto it = std::find(c.begin(), c.end(), n);
   return it == c.end() ? -1 : static_cast<int>(it - c.begin());
 }
 

@@ -36,7 +36,9 @@ ImageU8 Gradient(int w, int h) {
 TEST_CASE("categories of both editions") {
   REQUIRE(Categories(Edition::k2012).size() == 9u);
   REQUIRE(Categories(Edition::k2013).size() == 10u);
-  REQUIRE(CategoryIndex(Edition::k2012, "VideoConference") == 6);
+  REQUIRE(Categories(Edition::k2012)[6] == "VisioConference");  // the real files' spelling
+  REQUIRE(CategoryIndex(Edition::k2012, "VisioConference") == 6);
+  REQUIRE(CategoryIndex(Edition::k2012, "VideoConference") == 6);  // thesis spelling: an alias
   REQUIRE(CategoryIndex(Edition::k2013, "VideoConference") == -1);
   REQUIRE(CategoryIndex(Edition::k2013, "VisioConference") == 7);
   REQUIRE(EditionFromName("2013") == Edition::k2013);
@@ -94,6 +96,24 @@ TEST_CASE("run files: 00001 Room, blank = not classified, errors with line") {
   WriteRunFile(dir + "/r.txt", e);
   REQUIRE(ReadRunFile(dir + "/r.txt", Edition::k2012).size() == 3u);
   REQUIRE_THROWS_WITH(ReadRunFile(dir + "/missing.txt", Edition::k2012), Catch::Contains("missing.txt"));
+}
+
+TEST_CASE("2012: real participant files spell the room VisioConference, and they parse") {
+  // Lines as in the RobotVision@ImageCLEF 2012 ground truth and a participant's run file.
+  const auto g = ParseGroundTruth(
+      "rgb_00001.jpg: VisioConference\nrgb_00002.jpg: Corridor\nrgb_00003.jpg: VideoConference\n",
+      "training1.txt", Edition::k2012);
+  REQUIRE(g.size() == 3u);
+  REQUIRE(g[0].category == 6);
+  REQUIRE(g[0].label == "VisioConference");
+  REQUIRE(g[2].category == 6);
+  const auto run = ParseRunFile("00001 VisioConference\n00002 Corridor\n00003\n", "run.txt",
+                                Edition::k2012);
+  REQUIRE(run.size() == 3u);
+  REQUIRE(CategoryIndex(Edition::k2012, run[0].label) == g[0].category);
+  // Other spellings are still errors that list the real name.
+  REQUIRE_THROWS_WITH(ParseRunFile("00001 Video Conference\n", "run.txt", Edition::k2012),
+                      Catch::Contains("VisioConference"));
 }
 
 TEST_CASE("image codecs round trip: PNG exact, JPEG close, 16-bit depth exact") {

@@ -55,7 +55,7 @@ std::vector<CategorySpec> LayoutCategories(DatasetLayout layout) {
     return {{"Corridor", S::kCorridor, 1},          {"ElevatorArea", S::kElevatorArea, 1},
             {"PrinterRoom", S::kPrinterRoom, 1},    {"LoungeArea", S::kLoungeArea, 1},
             {"ProfessorOffice", S::kProfessorOffice, 2}, {"StudentOffice", S::kStudentOffice, 2},
-            {"VideoConference", S::kVideoConference, 1}, {"TechnicalRoom", S::kTechnicalRoom, 1},
+            {"VisioConference", S::kVideoConference, 1}, {"TechnicalRoom", S::kTechnicalRoom, 1},
             {"Toilet", S::kToilet, 1}};
   }
   return {{"Corridor", S::kCorridor, 1},          {"Hall", S::kHall, 1},
@@ -68,7 +68,8 @@ std::vector<CategorySpec> LayoutCategories(DatasetLayout layout) {
 std::vector<SequenceCounts> LayoutSequences(DatasetLayout layout) {
   if (layout == DatasetLayout::kImageClef2012) {
     // Table 2.1 (Corridor, Elevator Area, Printer Room, Lounge Area, Professor Office, Student
-    // Office, Video Conference, Technical Room, Toilet).
+    // Office, Video Conference, Technical Room, Toilet). The label is the real files' spelling,
+    // VisioConference (the thesis prints "Video Conference").
     return {{"training1", {438, 140, 119, 421, 408, 664, 126, 153, 198}},
             {"training2", {498, 152, 80, 452, 336, 599, 79, 96, 240}},
             {"training3", {444, 84, 65, 376, 247, 388, 60, 118, 131}},

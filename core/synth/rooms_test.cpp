@@ -63,6 +63,7 @@ TEST_CASE("frame counts of Tables 2.1 and 2.2 match the thesis reference CSVs") 
       while (std::getline(ss, cell, ',')) cells.push_back(cell);
       std::string name = cells[0];
       name.erase(std::remove(name.begin(), name.end(), ' '), name.end());
+      if (name == "VideoConference") name = "VisioConference";  // thesis vs real files' spelling
       REQUIRE(name == cats[r - 1].label);
       for (const auto& s : seqs) {
         const size_t col = std::find(header.begin(), header.end(), s.name) - header.begin();
@@ -70,6 +71,22 @@ TEST_CASE("frame counts of Tables 2.1 and 2.2 match the thesis reference CSVs") 
         REQUIRE(std::stoi(cells[col]) == s.frames[r - 1]);
       }
     }
+  }
+}
+
+TEST_CASE("generated labels are the real datasets' category names (2012: VisioConference)") {
+  for (const auto& [layout, names] :
+       {std::pair{DatasetLayout::kImageClef2012,
+                  std::vector<std::string>{"Corridor", "ElevatorArea", "PrinterRoom", "LoungeArea",
+                                           "ProfessorOffice", "StudentOffice", "VisioConference",
+                                           "TechnicalRoom", "Toilet"}},
+        std::pair{DatasetLayout::kImageClef2013,
+                  std::vector<std::string>{"Corridor", "Hall", "ProfessorOffice", "StudentOffice",
+                                           "TechnicalRoom", "Toilet", "Secretary",
+                                           "VisioConference", "Warehouse", "ElevatorArea"}}}) {
+    const auto cats = LayoutCategories(layout);
+    REQUIRE(cats.size() == names.size());
+    for (size_t c = 0; c < cats.size(); ++c) REQUIRE(cats[c].label == names[c]);
   }
 }
 
