@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -112,22 +114,36 @@ std::map<std::string, std::pair<double, long>> ReadJson(const fs::path& file) {
   return out;
 }
 
+// Hamilton product of quaternions given as (x, y, z, w).
+std::array<double, 4> Mul(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  return {a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
+          a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
+          a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
+          a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2]};
+}
+
+std::array<double, 4> AxisAngle(double x, double y, double z, double deg) {
+  const double h = deg * M_PI / 360, s = std::sin(h);
+  return {x * s, y * s, z * s, std::cos(h)};
+}
+
+// Scan A and scan B see the surface from +z of their own frames, 20 + 10 degrees apart; both scan
+// frames sit 2 units below the surface (like a scanner's frame), so that reading the pose with
+// the wrong convention moves the scans far apart.
 struct Fixture {
   fs::path dir;
-  Pose a{{0, 0, 0}, {0, 0, 0, 1}};
-  // 20 degrees about x and 10 about y, then a translation.
-  Pose b;
+  Pose a, b, b_flipped;
   Fixture() {
     dir = fs::temp_directory_path() / ("pcl_scan_pairs_test_" + std::to_string(::getpid()));
     fs::create_directories(dir);
-    const double ax = 20 * M_PI / 180, ay = 10 * M_PI / 180;
-    // q = qy * qx
-    const double cx = std::cos(ax / 2), sx = std::sin(ax / 2), cy = std::cos(ay / 2),
-                 sy = std::sin(ay / 2);
-    b.q = {cy * sx, sy * cx, -sy * sx, cy * cx};
-    b.t = {0.3, -0.1, 0.05};
+    a = {{0.5, 0.5, -2.0}, AxisAngle(0, 1, 0, -8)};
+    b = {{0.7, 0.4, -2.0}, Mul(AxisAngle(0, 1, 0, 10), AxisAngle(1, 0, 0, 20))};
+    // The same view of B in a frame turned 180 degrees about its x axis: its sensor is then on
+    // -z of its own frame, against the convention.
+    b_flipped = {b.t, Mul(AxisAngle(1, 0, 0, 180), b.q)};
     WriteScan(dir / "synth_0.ply", a, 0.0, 1.0, 70, 70, 0.0);
     WriteScan(dir / "synth_1.ply", b, 0.25, 1.0, 70, 70, 0.37);
+    WriteScan(dir / "synthflip_1.ply", b_flipped, 0.25, 1.0, 70, 70, 0.37);
   }
   ~Fixture() {
     std::error_code ec;
@@ -152,30 +168,39 @@ TEST_CASE("pcl_scan_pairs_reference: synthetic Stanford scan pair with a known p
   for (const auto& [d, r] : good) {
     INFO(d << " AUC " << r.first << " over " << r.second << " correspondences");
     CHECK(r.second == 300);
-    // Chance is ~1/300 per match (AUC ~0.00x); a distinctive surface seen twice gives far more.
-    CHECK(r.first > 0.3);
+    // Chance is ~1/300 per match (AUC ~0.00x); a distinctive surface seen twice gives far more
+    // (measured: SHOT 0.33, FPFH 0.63, SI 0.46).
+    CHECK(r.first > 0.2);
   }
 
-  SECTION("the pose read as R(q) instead of R(q)^T breaks the ground truth") {
-    Pose wrong = f.b;
-    for (int k = 0; k < 3; ++k) wrong.q[k] = -wrong.q[k];  // the inverse rotation
-    WriteConf(f.dir / "wrong.conf", {{"synth_0.ply", f.a}, {"synth_1.ply", wrong}});
+  SECTION("the pose read as p = R(q) p_scan + t (instead of R(q)^T) loses the ground truth") {
+    Pose wa = f.a, wb = f.b;
+    for (int k = 0; k < 3; ++k) wa.q[k] = -wa.q[k], wb.q[k] = -wb.q[k];  // inverse rotations
+    WriteConf(f.dir / "wrong.conf", {{"synth_0.ply", wa}, {"synth_1.ply", wb}});
     REQUIRE(f.Run("wrong.conf", "", f.dir / "wrong.json") == 0);
     for (const auto& [d, r] : ReadJson(f.dir / "wrong.json")) {
       INFO(d << " AUC " << r.first << " over " << r.second << " correspondences");
-      CHECK(r.first < 0.1);
+      CHECK(r.second < 30);
+      CHECK(r.first < 0.05);
     }
   }
 
-  SECTION("normals towards the wrong side of one scan (viewpoint below both) lower the AUC") {
-    // (0, 0, -1e3) flips both scans consistently: SHOT's and FPFH's AUCs must stay (a check that
-    // consistent orientation, not the absolute side, is what matters).
+  SECTION("a scan whose sensor is not on +z of its frame gets inconsistent normals: AUCs fall") {
+    WriteConf(f.dir / "flip.conf", {{"synth_0.ply", f.a}, {"synthflip_1.ply", f.b_flipped}});
+    REQUIRE(f.Run("flip.conf", "", f.dir / "flip.json") == 0);
+    const auto flip = ReadJson(f.dir / "flip.json");
+    REQUIRE(flip.size() == 3);
+    for (const auto& [d, r] : flip) {
+      INFO(d << " AUC " << r.first << " (consistent normals: " << good.at(d).first << ")");
+      CHECK(r.second == 300);  // the same points and ground truth
+      CHECK(r.first < 0.5 * good.at(d).first);
+    }
+    // (measured: SHOT 0, FPFH 0.02, SI 0.002.) Turning every scan's normals the same way is
+    // harmless: a viewpoint on -z for both keeps the AUCs.
     REQUIRE(f.Run("synth.conf", "--viewpoint 0,0,-1000", f.dir / "flipped.json") == 0);
-    const auto flipped = ReadJson(f.dir / "flipped.json");
-    REQUIRE(flipped.size() == 3);
-    for (const auto& [d, r] : flipped) {
+    for (const auto& [d, r] : ReadJson(f.dir / "flipped.json")) {
       INFO(d << " AUC " << r.first << " vs " << good.at(d).first);
-      CHECK(r.first > 0.5 * good.at(d).first);
+      CHECK(r.first > 0.7 * good.at(d).first);
     }
   }
 
