@@ -6,7 +6,7 @@
 // Usage
 //   pcl_scan_pairs_reference --conf FILE.conf --pairs S:M[,S:M...] [--scales 10,15]
 //       [--descriptors shot,fpfh,si] [--points 1000] [--seed 1] [--noise-mr 0]
-//       [--viewpoint z|origin|X,Y,Z] [--json OUT.json] [--quiet]
+//       [--viewpoint z|origin|X,Y,Z] [--mr model|mean] [--json OUT.json] [--quiet]
 //   pcl_scan_pairs_reference --conf FILE.conf --conventions [--pairs S:M,...]
 //
 //   A pair item S:M is (scene scan S, model scan M). A scan is named by the suffix of its file
@@ -14,7 +14,11 @@
 //   K-th bmesh line of the .conf (0-based). `--pairs consecutive` = every scan against the next
 //   one in .conf order, cyclically (0:24, 24:48, ..., 336:0 on the dragon).
 //   Output: one line per (pair, descriptor, scale): mr, correspondences, invalid queries,
-//   references, AUC, seconds. `--json` writes the same records.
+//   references, AUC, seconds; with several pairs, per (descriptor, scale) the mean AUC over the
+//   pairs and the pooled AUC (one curve over all pairs' matches, what a single job over a dataset
+//   of all pairs computes; JSON records with scene = model = "pooled"). `--json` writes the
+//   records. `--mr mean`: every pair uses the mean of all scans' mr (a dataset-level mr, as the
+//   harness's mean over its models) instead of its model scan's.
 //   `--conventions` prints the evidence for the pose convention and the sensor viewpoint below.
 //
 // Input
@@ -389,6 +393,7 @@ struct Result {
   std::string scene, model, descriptor;
   double scale = 0, mr = 0, noise_mr = 0, auc = 0, seconds = 0;
   size_t correspondences = 0, invalid = 0, references = 0;
+  std::vector<Record> records;  // for the pooled AUC over pairs
 };
 
 struct Options {
@@ -399,6 +404,7 @@ struct Options {
   double noise_mr = 0;
   Eigen::Vector3f viewpoint{0.f, 0.f, 1e3f};
   bool quiet = false;
+  double fixed_mr = 0;  // > 0: this mr for every pair (--mr mean) instead of the model's
 };
 
 struct Loaded {
@@ -418,7 +424,7 @@ std::vector<Result> RunPair(const std::vector<Scan>& scans, int si, int mi, cons
   const Scan& S = scans[si];
   const Scan& M = scans[mi];
   const auto t0 = std::chrono::steady_clock::now();
-  const double mr = MeanNnDistance(ToPcl(M.points));
+  const double mr = o.fixed_mr > 0 ? o.fixed_mr : MeanNnDistance(ToPcl(M.points));
   const double eps = 2.0 * mr;
   std::vector<Eigen::Vector3f> spts = S.points;
   if (o.noise_mr > 0) {
@@ -515,6 +521,7 @@ std::vector<Result> RunPair(const std::vector<Scan>& scans, int si, int mi, cons
         records.push_back(rec);
       }
       res.auc = Auc(records, res.correspondences);
+      res.records = std::move(records);
       res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() +
                     (results.empty() ? prep : 0.0);
       if (!o.quiet)
@@ -697,7 +704,7 @@ int Main(int argc, char** argv) {
   std::string conf, pairs_arg, json;
   bool conventions = false;
   Options o;
-  std::string vp = "z";
+  std::string vp = "z", mr_mode = "model";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -717,6 +724,7 @@ int Main(int argc, char** argv) {
     else if (a == "--json") json = next();
     else if (a == "--conventions") conventions = true;
     else if (a == "--quiet") o.quiet = true;
+    else if (a == "--mr") mr_mode = next();
     else if (a == "-h" || a == "--help") {
       std::printf("see the header comment of tests/reference/pcl_scan_pairs.cpp\n");
       return 0;
@@ -757,28 +765,58 @@ int Main(int argc, char** argv) {
     Conventions(scans, pairs);
     return 0;
   }
+  if (mr_mode == "mean") {  // the mean over every scan of the .conf (a dataset-level mr)
+    double sum = 0;
+    for (auto& s : scans) {
+      if (s.points.empty()) s.points = ReadPlyVertices(s.file);
+      sum += MeanNnDistance(ToPcl(s.points));
+    }
+    o.fixed_mr = sum / static_cast<double>(scans.size());
+    if (!o.quiet) std::printf("mr = %.6g (mean over the %zu scans)\n", o.fixed_mr, scans.size());
+  } else if (mr_mode != "model") {
+    Fail("--mr: expected model or mean");
+  }
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Result> all;
   for (const auto& [a, b] : pairs) {
     const auto r = RunPair(scans, a, b, o);
     all.insert(all.end(), r.begin(), r.end());
   }
-  // Means over pairs per (descriptor, scale).
-  if (pairs.size() > 1 && !o.quiet) {
+  // Over pairs per (descriptor, scale): the mean AUC (with its range) and the pooled AUC (one
+  // precision-recall curve over every pair's records, as one harness job over all pairs gives).
+  if (pairs.size() > 1) {
+    std::vector<Result> pooled;
     for (double s : o.scales)
       for (const auto& d : o.descriptors) {
         double sum = 0, lo = 1e9, hi = -1e9;
         int n = 0;
+        Result p;
+        p.scene = p.model = "pooled";
+        p.descriptor = d;
+        p.scale = s;
+        p.noise_mr = o.noise_mr;
         for (const auto& r : all)
           if (r.scale == s && r.descriptor == d) {
             sum += r.auc;
             lo = std::min(lo, r.auc);
             hi = std::max(hi, r.auc);
             ++n;
+            p.correspondences += r.correspondences;
+            p.invalid += r.invalid;
+            p.references += r.references;
+            p.seconds += r.seconds;
+            p.mr += r.mr / static_cast<double>(pairs.size());
+            p.records.insert(p.records.end(), r.records.begin(), r.records.end());
           }
-        std::printf("mean %-4s scale %4.1f mr noise %.2f mr over %d pairs: AUC %.4f [%.4f, %.4f]\n",
-                    d.c_str(), s, o.noise_mr, n, sum / n, lo, hi);
+        p.auc = Auc(p.records, p.correspondences);
+        if (!o.quiet)
+          std::printf(
+              "over %d pairs %-4s scale %4.1f mr noise %.2f mr: mean AUC %.4f [%.4f, %.4f], "
+              "pooled AUC %.4f\n",
+              n, d.c_str(), s, o.noise_mr, sum / n, lo, hi, p.auc);
+        pooled.push_back(std::move(p));
       }
+    all.insert(all.end(), pooled.begin(), pooled.end());
   }
   if (!o.quiet)
     std::printf("total %.1f s\n",
