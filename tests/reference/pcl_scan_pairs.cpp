@@ -51,6 +51,9 @@
 //         (1e3, 0, 0)   63.4 / 75.9 / 86.8 %,  outward 67.2 %
 //       Hence the default --viewpoint z = (0, 0, 1e3) in the scan frame.
 //
+// Cost: about 15 s CPU per dragon pair for SHOT + FPFH + SI at 10, 15 and 20 mr (FPFH ~80%).
+// Measured AUCs and their sampling spread: FINDINGS.md of branch issue-12-ref.
+//
 // Protocol (the same definitions and values as the harness's Chapter 5 descriptor jobs):
 //   mr = mean nearest-neighbour distance of the model cloud (all points; clouds without faces);
 //   support radius R = scale x mr; normals by pcl::NormalEstimation, radius 5 mr, oriented towards
@@ -202,9 +205,8 @@ std::vector<Eigen::Vector3f> ReadPlyVertices(const std::string& path) {
 std::vector<Scan> ReadConf(const std::string& path) {
   std::ifstream in(path);
   if (!in) Fail("cannot open " + path);
-  std::string dir = path.substr(0, path.find_last_of('/') == std::string::npos
-                                       ? 0
-                                       : path.find_last_of('/') + 1);
+  std::string dir =
+      path.substr(0, path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
   std::vector<Scan> scans;
   std::string line;
   while (std::getline(in, line)) {
@@ -408,7 +410,7 @@ struct Options {
 };
 
 struct Loaded {
-  Cloud::Ptr common;   // common frame
+  Cloud::Ptr common;     // common frame
   Normals::Ptr normals;  // common frame
 };
 
@@ -585,8 +587,9 @@ void Conventions(const std::vector<Scan>& scans, const std::vector<std::pair<int
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
-    std::printf("scan %-4s %6zu points, scan-frame box x [%.4f, %.4f] y [%.4f, %.4f] z [%.4f, %.4f]\n",
-                s.name.c_str(), s.points.size(), lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z());
+    std::printf(
+        "scan %-4s %6zu points, scan-frame box x [%.4f, %.4f] y [%.4f, %.4f] z [%.4f, %.4f]\n",
+        s.name.c_str(), s.points.size(), lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z());
   }
   // (a) pose convention.
   std::printf("\n(a) pose convention: median scene-to-model distance (mm), common frame\n");
@@ -597,8 +600,7 @@ void Conventions(const std::vector<Scan>& scans, const std::vector<std::pair<int
                                      ToCommon(scans[b], scans[b].points, false));
     const double mr = MeanNnDistance(ToPcl(scans[b].points));
     std::printf("  %s:%s  R^T p + t: %.3f mm (%.2f mr)   R p + t: %.3f mm (%.2f mr)\n",
-                scans[a].name.c_str(), scans[b].name.c_str(), dT * 1e3, dT / mr, dR * 1e3,
-                dR / mr);
+                scans[a].name.c_str(), scans[b].name.c_str(), dT * 1e3, dT / mr, dR * 1e3, dR / mr);
   }
   // (b) viewpoint: agreement of ground-truth correspondences' normals, and outwardness.
   struct Cand {
@@ -620,9 +622,10 @@ void Conventions(const std::vector<Scan>& scans, const std::vector<std::pair<int
     total += common[i]->size();
   }
   centre /= static_cast<double>(total);
-  std::printf("\n(b) sensor viewpoint in the scan frame: %% of ground-truth correspondences "
-              "(scene point with a model point within 2 mr) whose normals agree (dot > 0), and %% of "
-              "all normals pointing away from the object's centroid (n . (p - c) > 0)\n");
+  std::printf(
+      "\n(b) sensor viewpoint in the scan frame: %% of ground-truth correspondences "
+      "(scene point with a model point within 2 mr) whose normals agree (dot > 0), and %% of "
+      "all normals pointing away from the object's centroid (n . (p - c) > 0)\n");
   for (const Cand& c : cands) {
     std::vector<Normals::Ptr> n(scans.size());
     std::vector<double> mr(scans.size());
@@ -655,9 +658,8 @@ void Conventions(const std::vector<Scan>& scans, const std::vector<std::pair<int
         const auto& nb = (*n[b])[nn[0]];
         if (!FiniteNormal(na) || !FiniteNormal(nb)) continue;
         ++cnt;
-        agree += na.normal_x * nb.normal_x + na.normal_y * nb.normal_y +
-                     na.normal_z * nb.normal_z >
-                 0;
+        agree +=
+            na.normal_x * nb.normal_x + na.normal_y * nb.normal_y + na.normal_z * nb.normal_z > 0;
       }
       const double pct = cnt ? 100.0 * agree / cnt : 0.0;
       std::printf(" %s:%s %.1f", scans[a].name.c_str(), scans[b].name.c_str(), pct);
@@ -711,20 +713,31 @@ int Main(int argc, char** argv) {
       if (i + 1 >= argc) Fail(a + ": missing value");
       return argv[++i];
     };
-    if (a == "--conf") conf = next();
-    else if (a == "--pairs") pairs_arg = next();
+    if (a == "--conf")
+      conf = next();
+    else if (a == "--pairs")
+      pairs_arg = next();
     else if (a == "--scales") {
       o.scales.clear();
       for (const auto& s : Split(next(), ',')) o.scales.push_back(std::stod(s));
-    } else if (a == "--descriptors") o.descriptors = Split(next(), ',');
-    else if (a == "--points") o.points = std::stoul(next());
-    else if (a == "--seed") o.seed = std::stoull(next());
-    else if (a == "--noise-mr") o.noise_mr = std::stod(next());
-    else if (a == "--viewpoint") vp = next();
-    else if (a == "--json") json = next();
-    else if (a == "--conventions") conventions = true;
-    else if (a == "--quiet") o.quiet = true;
-    else if (a == "--mr") mr_mode = next();
+    } else if (a == "--descriptors")
+      o.descriptors = Split(next(), ',');
+    else if (a == "--points")
+      o.points = std::stoul(next());
+    else if (a == "--seed")
+      o.seed = std::stoull(next());
+    else if (a == "--noise-mr")
+      o.noise_mr = std::stod(next());
+    else if (a == "--viewpoint")
+      vp = next();
+    else if (a == "--json")
+      json = next();
+    else if (a == "--conventions")
+      conventions = true;
+    else if (a == "--quiet")
+      o.quiet = true;
+    else if (a == "--mr")
+      mr_mode = next();
     else if (a == "-h" || a == "--help") {
       std::printf("see the header comment of tests/reference/pcl_scan_pairs.cpp\n");
       return 0;
@@ -733,8 +746,10 @@ int Main(int argc, char** argv) {
     }
   }
   if (conf.empty()) Fail("--conf FILE is required");
-  if (vp == "z") o.viewpoint = {0.f, 0.f, 1e3f};
-  else if (vp == "origin") o.viewpoint = Eigen::Vector3f::Zero();
+  if (vp == "z")
+    o.viewpoint = {0.f, 0.f, 1e3f};
+  else if (vp == "origin")
+    o.viewpoint = Eigen::Vector3f::Zero();
   else {
     const auto v = Split(vp, ',');
     if (v.size() != 3) Fail("--viewpoint: expected z, origin or X,Y,Z");

@@ -3,9 +3,10 @@
 // distinctive height field, the second in its own scan frame with a known pose
 // (p_common = R(q)^T p_scan + t, sensor towards +z of each scan frame). Catch2 and the standard
 // library only (the program is independent of the harness, and so is its test).
-#include <catch.hpp>
+#include <unistd.h>
 
 #include <array>
+#include <catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,8 +17,6 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 namespace {
 
 namespace fs = std::filesystem;
@@ -25,8 +24,8 @@ using V3 = std::array<double, 3>;
 
 // A height field with bumps of different sizes and a ripple: no two patches alike.
 double Height(double x, double y) {
-  const double b[][4] = {{0.30, 0.35, 0.10, 0.12}, {0.70, 0.60, 0.07, -0.08},
-                         {0.50, 0.80, 0.05, 0.06}, {0.85, 0.25, 0.09, 0.10},
+  const double b[][4] = {{0.30, 0.35, 0.10, 0.12},  {0.70, 0.60, 0.07, -0.08},
+                         {0.50, 0.80, 0.05, 0.06},  {0.85, 0.25, 0.09, 0.10},
                          {0.15, 0.75, 0.06, -0.05}, {1.05, 0.50, 0.08, 0.09}};
   double z = 0.015 * std::sin(9.0 * x + 1.0) * std::cos(7.0 * y);
   for (const auto& g : b) {
