@@ -128,12 +128,13 @@ struct Cloud {
   const std::vector<Eigen::Vector3i>* faces = nullptr;
   std::string hash;
   Vector3f viewpoint = Vector3f::Zero();
+  const std::vector<Vector3f>* file_normals = nullptr;  // orient like these when no faces
 };
 Cloud SceneCloud(const cloud::BenchmarkScene& s, const std::string& hash) {
-  return {&s.cloud.points, &s.faces, hash, s.viewpoint};
+  return {&s.cloud.points, &s.faces, hash, s.viewpoint, &s.cloud.normals};
 }
 Cloud ModelCloud(const cloud::BenchmarkModel& m, const std::string& hash) {
-  return {&m.mesh.vertices, &m.mesh.faces, hash, m.viewpoint};
+  return {&m.mesh.vertices, &m.mesh.faces, hash, m.viewpoint, &m.normals};
 }
 
 // ---- the experiment -----------------------------------------------------------------------------
@@ -306,8 +307,14 @@ std::vector<int> StagePclKeypoints(JobContext& ctx, const Cloud& c, const std::s
 std::vector<Vector3f> StageNormals(JobContext& ctx, const Cloud& c, double radius) {
   const bool faces = c.faces && !c.faces->empty();
   StageSpec spec{"normals", {{"radius", Value(radius)}}, {c.hash}, "1"};
+  const bool by_file = !faces && c.file_normals && !c.file_normals->empty();
   if (faces) {
     spec.input_hashes.push_back(StrCat("faces", c.faces->size()));
+  } else if (by_file) {
+    Sha256 h;
+    h.Update(c.file_normals->data(), c.file_normals->size() * sizeof(Vector3f));
+    spec.input_hashes.push_back("file_normals:" + h.HexDigest());
+    spec.code_version = "2";
   } else {  // the viewpoint is part of the key (a cloud re-oriented is another artifact)
     spec.params["viewpoint"] = Value(Value::List{Value(static_cast<double>(c.viewpoint.x())),
                                                  Value(static_cast<double>(c.viewpoint.y())),
@@ -316,7 +323,8 @@ std::vector<Vector3f> StageNormals(JobContext& ctx, const Cloud& c, double radiu
   }
   const Artifact a = ctx.Stage(spec, [&] {
     const std::vector<Vector3f> n = f3::ComputeOrientedNormals(
-        *c.points, c.faces ? *c.faces : std::vector<Eigen::Vector3i>{}, {radius, c.viewpoint});
+        *c.points, c.faces ? *c.faces : std::vector<Eigen::Vector3i>{}, {radius, c.viewpoint},
+        by_file ? *c.file_normals : std::vector<Vector3f>{});
     Writer w;
     w.Vec(n);
     return std::move(w).str();
@@ -344,13 +352,15 @@ json StageSanity(JobContext& ctx, const cloud::BenchmarkDataset& ds, size_t si,
                   {"max_median_mr", Value(o.max_median_mr)},
                   {"min_normal_agreement", Value(o.min_normal_agreement)},
                   {"mr", Value(o.mesh_resolution)}},
-                 {scene_hash, StrCat(scene.faces.size(), " ", scene.viewpoint.transpose())},
+                 {scene_hash, StrCat(scene.faces.size(), " ", scene.cloud.normals.size(), " ",
+                                     scene.viewpoint.transpose())},
                  "1"};
   for (const auto& inst : scene.instances) {
     const int m = inst.model_index;
     if ((*model_hash)[m].empty()) (*model_hash)[m] = CloudHash(ds.models[m].mesh.vertices);
     spec.input_hashes.push_back((*model_hash)[m]);
     spec.input_hashes.push_back(StrCat(ds.models[m].mesh.faces.size(), " ",
+                                       ds.models[m].normals.size(), " ",
                                        ds.models[m].viewpoint.transpose(), " ",
                                        cloud::FormatXf(inst.T_scene_model)));
   }
@@ -502,6 +512,9 @@ cloud::BenchmarkDataset LoadDataset(const JobContext& ctx, double* actual_noise)
                          " (dataset.noise_mr)"));
   }
   if (ds.scenes.empty()) throw Error(StrCat("dataset.root ", layout.root, ": no scenes"));
+  std::set<double> found;
+  for (const auto& sc : ds.scenes) found.insert(sc.noise_mr);
+  if (noise < 0 && found.size() == 1) *actual_noise = *found.begin();  // e.g. real scans: 0
   if (noise >= 0 && (!by_level || layout.noise_levels_mr.empty())) {
     double sum = 0;
     for (const auto& sc : ds.scenes) sum += sc.noise_mr;
@@ -1001,7 +1014,8 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
                 "placed by the ground truth?";
     sum.notes = "Per (scene, model instance), before any detector or descriptor runs: median "
                 "distance of the scene points in the placed model's box to the nearest model "
-                "point (mr), overlap (model points with a scene point within 3 mr) and normal "
+                "point (mr), over the points with a model point within 3 mr (the overlapping "
+                "part), overlap (model points with a scene point within 3 mr) and normal "
                 "agreement (scene vs rotated model normal, dot > 0, at correspondences within "
                 "1 mr; the normals the descriptors use). Flagged: median > 1 mr or agreement < "
                 "80%. normals: the rule that oriented them (faces; towards a PCD VIEWPOINT, the "

@@ -79,13 +79,14 @@ int RunInspect(const DataCommandArgs& args) {
   o.mesh_resolution = ds.mesh_resolution;
 
   auto normals = [&](const std::vector<Eigen::Vector3f>& pts,
-                     const std::vector<Eigen::Vector3i>& faces, const Eigen::Vector3f& vp) {
-    return features3d::ComputeOrientedNormals(pts, faces, {radius, vp});
+                     const std::vector<Eigen::Vector3i>& faces, const Eigen::Vector3f& vp,
+                     const std::vector<Eigen::Vector3f>& file_normals) {
+    return features3d::ComputeOrientedNormals(pts, faces, {radius, vp}, file_normals);
   };
   std::vector<std::vector<Eigen::Vector3f>> model_normals(ds.models.size());
   ParallelFor(ds.models.size(), args.threads, [&](size_t m) {
     model_normals[m] = normals(ds.models[m].mesh.vertices, ds.models[m].mesh.faces,
-                               ds.models[m].viewpoint);
+                               ds.models[m].viewpoint, ds.models[m].normals);
   });
   struct Row {
     std::string scene, model, normals;
@@ -94,7 +95,7 @@ int RunInspect(const DataCommandArgs& args) {
   std::vector<std::vector<Row>> rows(ds.scenes.size());
   ParallelFor(ds.scenes.size(), args.threads, [&](size_t si) {
     const auto& sc = ds.scenes[si];
-    const auto sn = normals(sc.cloud.points, sc.faces, sc.viewpoint);
+    const auto sn = normals(sc.cloud.points, sc.faces, sc.viewpoint, sc.cloud.normals);
     for (const auto& inst : sc.instances) {
       const auto& m = ds.models[inst.model_index];
       rows[si].push_back({sc.name, inst.model,

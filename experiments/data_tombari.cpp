@@ -86,6 +86,10 @@ std::vector<ParamSpec> TombariSpecs() {
                 "m, model bounding-box diagonal after normalisation"));
   s.push_back(I("max_model_vertices", 0, 0, {},
                 "decimate models to at most this many vertices (0 = keep)"));
+  s.push_back(R("model_sample_spacing_mr", d.model_sample_spacing_mr, 0.0, 10.0,
+                "Random Views / Kinect model files: 0 = the mesh; > 0 = an even surface sample "
+                "(Poisson disk, this minimum distance in the mesh's mr) with face normals, like a "
+                "model merged from scans (issue 12)"));
   s.push_back({"resolution_method",
                ParamType::kEnum,
                "mean_edge_length",
@@ -179,6 +183,7 @@ int RunTombari(const DataCommandArgs& args) {
     o.datasets.push_back(synth::ParseTombariDataset(d.as_string()));
   o.model_diagonal = real("model_diagonal");
   o.max_model_vertices = static_cast<size_t>(p.at("max_model_vertices").as_int());
+  o.model_sample_spacing_mr = real("model_sample_spacing_mr");
   o.resolution_method = cloud::ParseMeshResolutionMethod(p.at("resolution_method").as_string());
   o.noise_levels_mr.clear();
   for (const auto& n : p.at("noise_levels_mr").as_list()) o.noise_levels_mr.push_back(n.as_real());

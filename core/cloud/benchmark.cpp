@@ -39,6 +39,8 @@ const char* NormalOrientationName(NormalOrientation o) {
   switch (o) {
     case NormalOrientation::kFaces:
       return "faces";
+    case NormalOrientation::kFileNormals:
+      return "file_normals";
     case NormalOrientation::kPcdViewpoint:
       return "pcd_viewpoint";
     case NormalOrientation::kStanfordScan:
@@ -788,12 +790,14 @@ double InstanceOverlap(const std::vector<Eigen::Vector3f>& V, const Rigid3d& T_s
   return static_cast<double>(hit) / static_cast<double>(n);
 }
 
-void OrientNormals(const BenchmarkPatterns& P, bool has_faces,
+void OrientNormals(const BenchmarkPatterns& P, bool has_faces, bool has_file_normals,
                    const std::optional<Eigen::Vector3f>& file_viewpoint, NormalOrientation* rule,
                    Eigen::Vector3f* viewpoint) {
   *viewpoint = Eigen::Vector3f::Zero();
   if (has_faces) {
     *rule = NormalOrientation::kFaces;
+  } else if (has_file_normals) {
+    *rule = NormalOrientation::kFileNormals;
   } else if (file_viewpoint) {
     *rule = NormalOrientation::kPcdViewpoint;
     *viewpoint = *file_viewpoint;
@@ -865,8 +869,9 @@ BenchmarkDataset LoadBenchmark(const BenchmarkLayout& L) {
     m.mesh = std::move(r.mesh);
     m.mesh.name = name;
     m.dropped_nan = r.dropped_nan;
-    OrientNormals(L.patterns, !m.mesh.faces.empty(), r.viewpoint, &m.normal_orientation,
-                  &m.viewpoint);
+    if (r.normals.size() == m.mesh.vertices.size()) m.normals = std::move(r.normals);
+    OrientNormals(L.patterns, !m.mesh.faces.empty(), !m.normals.empty(), r.viewpoint,
+                  &m.normal_orientation, &m.viewpoint);
     if (m.mesh.vertices.size() < 2)
       throw Error(StrCat(file, ": model has fewer than 2 valid vertices"));
     m.mesh_resolution = MeshResolution(m.mesh, L.resolution_method);
@@ -889,7 +894,9 @@ BenchmarkDataset LoadBenchmark(const BenchmarkLayout& L) {
     s.dropped_nan = c.dropped_nan;
     s.cloud = std::move(c.cloud);
     s.faces = std::move(c.faces);
-    OrientNormals(L.patterns, !s.faces.empty(), c.viewpoint, &s.normal_orientation, &s.viewpoint);
+    if (s.cloud.normals.size() != s.cloud.points.size()) s.cloud.normals.clear();
+    OrientNormals(L.patterns, !s.faces.empty(), s.cloud.has_normals(), c.viewpoint,
+                  &s.normal_orientation, &s.viewpoint);
     if (s.cloud.organised()) {  // organised PCD: the benchmark wants valid points only
       PointCloud dense;
       for (size_t i = 0; i < s.cloud.size(); ++i) {

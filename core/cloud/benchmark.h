@@ -119,6 +119,7 @@ struct StanfordLayout {
 // How a cloud's normals are oriented (issue 12), as the report names it.
 enum class NormalOrientation {
   kFaces,          // like the mesh's area-weighted face normals (meshes keep their orientation)
+  kFileNormals,    // like the normals the file carries (PLY nx/ny/nz, PCD normal_x..z)
   kPcdViewpoint,   // towards the VIEWPOINT of the PCD header
   kStanfordScan,   // towards the scanner of a Stanford range image (StanfordScanViewpoint)
   kLayoutViewpoint,  // towards dataset.layout.viewpoint
@@ -196,6 +197,7 @@ struct BenchmarkModel {
   // (model frame); meshes by their faces.
   NormalOrientation normal_orientation = NormalOrientation::kFaces;
   Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();
+  std::vector<Eigen::Vector3f> normals;  // the file's normals (one per vertex) or empty
 };
 
 // A model's instance in a scene: p_scene = T_scene_model * p_model.
@@ -218,8 +220,9 @@ struct BenchmarkScene {
   size_t dropped_nan = 0;              // NaN points removed on load
   double mesh_resolution = 0.0;        // of the scene itself (faces -> edges, else NN distance)
   std::vector<BenchmarkInstance> instances;
-  // Normals: by the faces when there are any, else towards `viewpoint` (scene frame), by the rule
-  // `normal_orientation` says (BenchmarkPatterns::viewpoint, the PCD header, the scan frame).
+  // Normals: by the faces when there are any, else like the file's normals (cloud.normals), else
+  // towards `viewpoint` (scene frame), by the rule `normal_orientation` says
+  // (BenchmarkPatterns::viewpoint, the PCD header, the scan frame).
   NormalOrientation normal_orientation = NormalOrientation::kOrigin;
   Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();
 };
@@ -290,9 +293,9 @@ double InstanceOverlap(const std::vector<Eigen::Vector3f>& model_vertices,
 // level without scenes, two model files with one name, or a scene without any ground truth.
 BenchmarkDataset LoadBenchmark(const BenchmarkLayout& layout);
 
-// Normal orientation rule of a cloud (faces first, then the file's viewpoint, then
-// patterns.viewpoint, then the origin); used by every loader.
-void OrientNormals(const BenchmarkPatterns& patterns, bool has_faces,
+// Normal orientation rule of a cloud (faces first, then the file's normals, then the file's
+// viewpoint, then patterns.viewpoint, then the origin); used by every loader.
+void OrientNormals(const BenchmarkPatterns& patterns, bool has_faces, bool has_file_normals,
                    const std::optional<Eigen::Vector3f>& file_viewpoint, NormalOrientation* rule,
                    Eigen::Vector3f* viewpoint);
 

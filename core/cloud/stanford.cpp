@@ -201,8 +201,9 @@ BenchmarkDataset LoadStanfordBenchmark(const BenchmarkLayout& L) {
     m.dropped_nan = r.dropped_nan;
     if (m.mesh.vertices.size() < 2)
       throw Error(StrCat(file, ": model has fewer than 2 valid vertices"));
-    OrientNormals(L.patterns, !m.mesh.faces.empty(), r.viewpoint, &m.normal_orientation,
-                  &m.viewpoint);
+    if (r.normals.size() == m.mesh.vertices.size()) m.normals = std::move(r.normals);
+    OrientNormals(L.patterns, !m.mesh.faces.empty(), !m.normals.empty(), r.viewpoint,
+                  &m.normal_orientation, &m.viewpoint);
     m.mesh_resolution = MeshResolution(m.mesh, L.resolution_method);
     ds.mesh_resolution = m.mesh_resolution;
     ds.models.push_back(std::move(m));

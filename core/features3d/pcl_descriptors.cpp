@@ -137,10 +137,20 @@ std::vector<Eigen::Vector3f> ComputePclNormals(const std::vector<Eigen::Vector3f
 
 std::vector<Eigen::Vector3f> ComputeOrientedNormals(const std::vector<Eigen::Vector3f>& points,
                                                     const std::vector<Eigen::Vector3i>& faces,
-                                                    const PclNormalOptions& options) {
+                                                    const PclNormalOptions& options,
+                                                    const std::vector<Eigen::Vector3f>& reference) {
+  const bool by_reference = faces.empty() && !reference.empty();
+  if (by_reference && reference.size() != points.size())
+    throw Error(StrCat("oriented normals: ", reference.size(), " reference normals for ",
+                       points.size(), " points"));
   PclNormalOptions o = options;
-  if (!faces.empty()) o.viewpoint = Eigen::Vector3f::Zero();  // then flipped by the faces
+  if (!faces.empty() || by_reference) o.viewpoint = Eigen::Vector3f::Zero();  // then flipped
   std::vector<Eigen::Vector3f> n = ComputePclNormals(points, o);
+  if (by_reference) {
+    for (size_t i = 0; i < n.size(); ++i)
+      if (n[i].allFinite() && reference[i].dot(n[i]) < 0) n[i] = -n[i];
+    return n;
+  }
   if (faces.empty()) return n;
   std::vector<Eigen::Vector3f> fn(points.size(), Eigen::Vector3f::Zero());
   for (const auto& f : faces) {

@@ -67,9 +67,10 @@ std::vector<Eigen::Vector3f> ComputePclNormals(const std::vector<Eigen::Vector3f
 // face normals at each vertex when `faces` is non-empty (meshes keep their orientation), else
 // towards `options.viewpoint` (the cloud's sensor). What every Chapter 5 descriptor and the data
 // sanity check use.
-std::vector<Eigen::Vector3f> ComputeOrientedNormals(const std::vector<Eigen::Vector3f>& points,
-                                                    const std::vector<Eigen::Vector3i>& faces,
-                                                    const PclNormalOptions& options);
+// Without faces but with `reference` normals (one per point, e.g. a file's), like the reference.
+std::vector<Eigen::Vector3f> ComputeOrientedNormals(
+    const std::vector<Eigen::Vector3f>& points, const std::vector<Eigen::Vector3i>& faces,
+    const PclNormalOptions& options, const std::vector<Eigen::Vector3f>& reference = {});
 
 // Descriptors at the cloud points `keypoints` (indices into points; PCL's setIndices, the whole
 // cloud is the search surface). `normals` are the cloud's (ComputePclNormals). One thread.

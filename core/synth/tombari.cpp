@@ -13,6 +13,7 @@
 #include "core/cloud/benchmark.h"
 #include "core/cloud/kdtree.h"
 #include "core/synth/preview.h"
+#include "core/synth/surface_sample.h"
 #include "core/util/error.h"
 #include "core/util/fs.h"
 #include "core/util/parallel.h"
@@ -50,6 +51,9 @@ std::string TombariOptions::Check() const {
   if (datasets.empty()) return "datasets: expected at least one of retrieval, random_views, kinect";
   if (!(model_diagonal > 0))
     return StrCat("model_diagonal: expected > 0 (m), got ", model_diagonal);
+  if (!(model_sample_spacing_mr >= 0 && model_sample_spacing_mr <= 10))
+    return StrCat("model_sample_spacing_mr: expected 0 (mesh) or a value in (0, 10], got ",
+                  model_sample_spacing_mr);
   if (max_model_vertices != 0 && max_model_vertices < 100) {
     return StrCat("max_model_vertices: expected 0 (keep) or >= 100, got ", max_model_vertices);
   }
@@ -339,9 +343,12 @@ TombariSummary::Dataset Finish(const DatasetWriter& w, const std::string& name,
 }
 
 void WriteModels(const DatasetWriter& w, const std::vector<Mesh>& models, cloud::PlyFormat format,
-                 JobOutput* out) {
-  for (const auto& m : models)
-    w.Write("models/" + m.name + ".ply", cloud::FormatPly(m, {}, format), out);
+                 JobOutput* out, const std::vector<std::vector<Eigen::Vector3f>>* normals = nullptr) {
+  for (size_t i = 0; i < models.size(); ++i)
+    w.Write("models/" + models[i].name + ".ply",
+            cloud::FormatPly(models[i], normals ? (*normals)[i] : std::vector<Eigen::Vector3f>{},
+                             format),
+            out);
 }
 
 }  // namespace
@@ -403,8 +410,31 @@ TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_r
   if (want_rv || want_kin) {
     DatasetWriter wrv(out_root, "random_views"), wkin(out_root, "kinect");
     JobOutput mo_rv, mo_kin;
-    if (want_rv) WriteModels(wrv, models, o.scene_format, &mo_rv);
-    if (want_kin) WriteModels(wkin, models, o.scene_format, &mo_kin);
+    // The model files of the view datasets: the meshes, or even samples of their surfaces (then
+    // `vmodels` hold the samples as vertices without faces, and the mr is theirs).
+    std::vector<Mesh> vmodels = models;
+    std::vector<std::vector<Eigen::Vector3f>> vnormals;
+    std::vector<double> vmodel_mr = model_mr;
+    double vmr = mr;
+    TombariOptions vo = o;
+    if (o.model_sample_spacing_mr > 0) {
+      vnormals.resize(models.size());
+      vmr = 0;
+      ParallelFor(models.size(), o.threads, [&](size_t i) {
+        Rng srng(DeriveSeed(DeriveSeed(o.seed, "model_samples"), models[i].name));
+        SurfaceSample smp =
+            SampleSurfacePoissonDisk(models[i], o.model_sample_spacing_mr * model_mr[i], &srng);
+        vmodels[i].vertices = std::move(smp.points);
+        vmodels[i].faces.clear();
+        vnormals[i] = std::move(smp.normals);
+        vmodel_mr[i] = cloud::MeanNearestNeighbourDistance(vmodels[i].vertices);
+      });
+      for (double m : vmodel_mr) vmr += m / static_cast<double>(models.size());
+      vo.resolution_method = cloud::MeshResolutionMethod::kMeanNearestNeighbour;
+    }
+    const auto* vn = vnormals.empty() ? nullptr : &vnormals;
+    if (want_rv) WriteModels(wrv, vmodels, o.scene_format, &mo_rv, vn);
+    if (want_kin) WriteModels(wkin, vmodels, o.scene_format, &mo_kin, vn);
     const size_t njobs = static_cast<size_t>(o.random_views_scenes);
     std::vector<JobOutput> jobs_rv(njobs), jobs_kin(njobs);
     std::vector<std::vector<std::pair<std::string, std::string>>> previews(njobs);  // (rel, png)
@@ -445,8 +475,8 @@ TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_r
             const int mi = pl.models[i];
             const Rigid3d T = T_camera_world * pl.T_world_model[i];
             const double ov = pixels[i] >= o.min_visible_pixels
-                                  ? cloud::InstanceOverlap(models[mi].vertices, T, tree,
-                                                           static_cast<float>(3.0 * model_mr[mi]))
+                                  ? cloud::InstanceOverlap(vmodels[mi].vertices, T, tree,
+                                                           static_cast<float>(3.0 * vmodel_mr[mi]))
                                   : 0.0;
             if (ov >= o.min_listed_overlap) {
               inst.emplace_back(models[mi].name, T);
@@ -465,7 +495,7 @@ TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_r
           for (size_t l = 0; l < o.noise_levels_mr.size(); ++l) {
             Mesh noisy = clean;
             Rng nrng(DeriveSeed(DeriveSeed(DeriveSeed(base, j), 100 + v), 1000 + l));
-            AddGaussianNoise(&noisy.vertices, o.noise_levels_mr[l] * mr, &nrng);
+            AddGaussianNoise(&noisy.vertices, o.noise_levels_mr[l] * vmr, &nrng);
             wrv.WriteScene(scene, NoiseDir(o.noise_levels_mr[l]), o.noise_levels_mr[l], noisy, inst,
                            o.scene_format, static_cast<int>(l), view_index, &jobs_rv[j]);
             jobs_rv[j].instances += static_cast<int>(inst.size());
@@ -491,7 +521,7 @@ TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_r
           const auto inst = list(scan, pix, &jobs_kin[j]);
           wkin.WriteScene(scene, "kinect", 0.0, scan, inst, o.scene_format, 0, view_index,
                           &jobs_kin[j]);
-          jobs_kin[j].scenes.back().sensor_sigma_mr = o.kinect.sigma_coeff * zmean * zmean / mr;
+          jobs_kin[j].scenes.back().sensor_sigma_mr = o.kinect.sigma_coeff * zmean * zmean / vmr;
           jobs_kin[j].instances += static_cast<int>(inst.size());
           if (view_index < o.previews) {
             previews[j].emplace_back(StrCat("kinect/previews/", scene, ".png"),
@@ -507,11 +537,11 @@ TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_r
       }
     }
     if (want_rv) {
-      summary.datasets.push_back(Finish(wrv, "random_views", jobs_rv, models, model_mr, mr, o,
+      summary.datasets.push_back(Finish(wrv, "random_views", jobs_rv, vmodels, vmodel_mr, vmr, vo,
                                         "gaussian", o.noise_levels_mr, &mo_rv, &files));
     }
     if (want_kin) {
-      summary.datasets.push_back(Finish(wkin, "kinect", jobs_kin, models, model_mr, mr, o, "kinect",
+      summary.datasets.push_back(Finish(wkin, "kinect", jobs_kin, vmodels, vmodel_mr, vmr, vo, "kinect",
                                         {0.0}, &mo_kin, &files));
     }
   }
@@ -533,6 +563,7 @@ TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_r
   top["options"] = {
       {"model_diagonal", o.model_diagonal},
       {"max_model_vertices", o.max_model_vertices},
+      {"model_sample_spacing_mr", o.model_sample_spacing_mr},
       {"noise_levels_mr", o.noise_levels_mr},
       {"retrieval_scenes_per_model", o.retrieval_scenes_per_model},
       {"random_views_scenes", o.random_views_scenes},

@@ -48,6 +48,12 @@ struct TombariOptions {
                                           TombariDataset::kKinect};
   double model_diagonal = 0.2;    // m, bounding-box diagonal after normalisation (Stanford-sized)
   size_t max_model_vertices = 0;  // > 0: decimate models to at most this many vertices
+  // Random Views and Kinect model files (issue 12): 0 = the mesh (vertices + faces); > 0 = an
+  // even Poisson-disk sample of the mesh surface with this minimum distance in the mesh's mr,
+  // written as points with their face normals and no faces, like a model merged from scans (the
+  // scenes are still rendered from the mesh). The datasets' mr is then the samples' mean
+  // nearest-neighbour distance, and noise and overlaps are in that mr.
+  double model_sample_spacing_mr = 0.0;
   cloud::MeshResolutionMethod resolution_method = cloud::MeshResolutionMethod::kMeanEdgeLength;
   std::vector<double> noise_levels_mr = {0.1, 0.3, 0.5};  // Gaussian sigma in mr (Tombari et al.)
 
