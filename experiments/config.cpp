@@ -93,8 +93,18 @@ void Merge(ConfigNode& base, const ConfigNode& top) {
 
 ConfigNode LoadWithIncludes(const std::string& path, std::vector<std::string>& stack) {
   const std::string canon = fs::weakly_canonical(path).string();
-  if (std::find(stack.begin(), stack.end(), canon) != stack.end())
-    throw ConfigError(path + ": include cycle (" + canon + " includes itself)");
+  const auto again = std::find(stack.begin(), stack.end(), canon);
+  if (again != stack.end()) {
+    if (again + 1 == stack.end())
+      throw ConfigError(path + ": include cycle (" + canon + " includes itself)");
+    std::string chain;
+    for (auto it = again; it != stack.end(); ++it) chain += *it + " -> ";
+    throw ConfigError(path + ": include cycle: " + chain + canon);
+  }
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw ConfigError(path + ": is a directory; expected a YAML config file (e.g. " +
+                      (fs::path(path) / "NAME.yaml").string() + ")");
   if (!FileExists(path)) throw ConfigError(path + ": config file not found");
   stack.push_back(canon);
   ConfigNode root = ParseConfigString(ReadFile(path), path);
@@ -184,14 +194,22 @@ std::string JoinNames(const std::vector<std::string>& v) {
   return s;
 }
 
+// "an integer", "a number", "a list of strings": the type name with its article.
+std::string WithArticle(ParamType t) {
+  return std::string(t == ParamType::kInt ? "an " : "a ") + ParamTypeName(t);
+}
+
 Value ConvertScalar(const ConfigNode& n, ParamType t, const ParamSpec& spec) {
   const std::string where = n.loc.ToString() + ": '" + spec.key + "': ";
   if (n.kind != ConfigNode::Kind::kScalar)
-    throw ConfigError(where + "expected " + ParamTypeName(t) + ", got " + Describe(n));
+    throw ConfigError(where + "expected " + WithArticle(t) + ", got " + Describe(n));
   auto check_range = [&](double v) {
-    if ((spec.min && v < *spec.min) || (spec.max && v > *spec.max) || std::isnan(v))
-      throw ConfigError(StrCat(where, "value ", n.scalar, " out of range: expected a ",
-                               ParamTypeName(t), RangeText(spec)));
+    if (!std::isfinite(v))
+      throw ConfigError(StrCat(where, "value ", n.scalar, ": expected a finite number",
+                               RangeText(spec), " (inf and nan are not accepted)"));
+    if ((spec.min && v < *spec.min) || (spec.max && v > *spec.max))
+      throw ConfigError(StrCat(where, "value ", n.scalar, " out of range: expected ", WithArticle(t),
+                               RangeText(spec)));
   };
   switch (t) {
     case ParamType::kInt: {

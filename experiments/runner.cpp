@@ -117,6 +117,15 @@ void EmitNested(YAML::Emitter& e, const ParamMap& m, const std::string& prefix) 
   e << YAML::EndMap;
 }
 
+// A sweep that lists a value twice would silently run one job fewer than it says: an error.
+void RejectDuplicate(const Value::List& values, const std::string& where) {
+  const std::string last = values.back().Canonical();
+  for (size_t i = 0; i + 1 < values.size(); ++i)
+    if (values[i].Canonical() == last)
+      throw ConfigError(where + ": value " + values.back().ToString() +
+                        " is listed twice; list each value once");
+}
+
 std::string Hex12(const std::string& h) { return h.substr(0, 12); }
 
 std::string RunCommand(const std::string& cmd) {
@@ -384,22 +393,39 @@ Plan MakePlan(const std::string& config_path, const std::vector<std::string>& ov
               throw ConfigError(v.loc.ToString() + ": sweep '" + raw +
                                 "': expected a non-empty list of values");
             Value::List values;
-            for (const auto& x : v.list) values.push_back(ConvertValue(x, spec));
+            for (const auto& x : v.list) {
+              values.push_back(ConvertValue(x, spec));
+              RejectDuplicate(values, x.loc.ToString() + ": sweep '" + raw + "'");
+            }
             set_sweep(key, std::move(values));
           }
         };
     if (s->kind == ConfigNode::Kind::kMap) walk(*s, "");
   }
+  std::map<std::string, std::string> overridden;  // key -> the override that set it
   for (const auto& o : overrides) {
     const size_t eq = o.find('=');
     if (eq == std::string::npos || eq == 0)
       throw ConfigError("<command line>: override '" + o + "': expected key=value or key=a,b,c");
     const std::string key = QualifyKey(o.substr(0, eq));
     const ParamSpec& spec = FindSpec(by_key, keys, key, Location{});
+    if (auto [it, fresh] = overridden.emplace(key, o); !fresh)
+      throw ConfigError("<command line>: '" + key + "' is set twice ('" + it->second + "' and '" +
+                        o + "'); give it once (key=a,b,c sweeps it)");
     const std::vector<std::string> parts = SplitTopLevel(o.substr(eq + 1));
     Value::List values;
     for (const auto& p : parts) {
-      ConfigNode n = ParseConfigString(p, "<command line>");
+      ConfigNode n;
+      if (spec.type == ParamType::kString || spec.type == ParamType::kEnum) {
+        // A string is the text as written ('{dir}/{stem}{ext}' is not a YAML mapping); matching
+        // quotes around it are removed.
+        n.kind = ConfigNode::Kind::kScalar;
+        n.scalar = p;
+        if (p.size() >= 2 && (p.front() == '\'' || p.front() == '"') && p.back() == p.front())
+          n.scalar = p.substr(1, p.size() - 2);
+      } else {
+        n = ParseConfigString(p, "<command line>");
+      }
       if (n.kind == ConfigNode::Kind::kNull) n.kind = ConfigNode::Kind::kScalar;
       std::function<void(ConfigNode&)> clear = [&](ConfigNode& c) {
         c.loc = Location{"<command line: " + o + ">", 0, 0};
@@ -407,6 +433,7 @@ Plan MakePlan(const std::string& config_path, const std::vector<std::string>& ov
       };
       clear(n);
       values.push_back(ConvertValue(n, spec));
+      RejectDuplicate(values, "<command line>: override '" + o + "'");
     }
     if (values.size() == 1) {
       plan.base[key] = values[0];

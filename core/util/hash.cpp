@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "core/util/error.h"
+#include "core/util/read_observer.h"
 
 namespace hribench {
 namespace {
@@ -116,6 +117,8 @@ std::string Sha256::HexDigest() {
 std::string Sha256Hex(std::string_view data) { return Sha256().Update(data).HexDigest(); }
 
 std::string Sha256File(const std::string& path) {
+  FileStat id;
+  const bool have_id = StatFile(path, &id);  // before the bytes, as ReadFile does
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open file for hashing");
   Sha256 h;
@@ -124,7 +127,9 @@ std::string Sha256File(const std::string& path) {
     in.read(buf, sizeof(buf));
     h.Update(buf, static_cast<size_t>(in.gcount()));
   }
-  return h.HexDigest();
+  std::string hex = h.HexDigest();
+  if (ReadObserver* obs = CurrentReadObserver(); obs && have_id) obs->OnRead(path, id, {}, &hex);
+  return hex;
 }
 
 uint64_t HexPrefixToU64(std::string_view hex) {

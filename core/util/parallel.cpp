@@ -1,5 +1,7 @@
 #include "core/util/parallel.h"
 
+#include "core/util/read_observer.h"
+
 #include <atomic>
 #include <exception>
 
@@ -20,7 +22,9 @@ void ParallelFor(size_t n, int num_threads, const std::function<void(size_t)>& f
   std::atomic<size_t> next{0};
   std::exception_ptr error;
   std::mutex error_mu;
+  ReadObserver* const observer = CurrentReadObserver();  // the caller's, in every worker too
   auto work = [&] {
+    ScopedReadObserver scoped(observer);
     for (;;) {
       const size_t i = next.fetch_add(1);
       if (i >= n) return;
