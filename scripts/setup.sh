@@ -11,7 +11,7 @@ PACKAGES=(
   libgnuplot-iostream-dev gnuplot-nox
   libvlfeat-dev libembree-dev libtbb-dev
   libcgal-demo
-  nlohmann-json3-dev zlib1g-dev libpng-dev
+  nlohmann-json3-dev zlib1g-dev libpng-dev libjpeg-dev
   clang libclang-rt-14-dev ccache
 )
 if [[ "${1:-}" == "--slurm" ]]; then

@@ -8,3 +8,7 @@ target_include_directories(hribench_core_image SYSTEM PRIVATE ${OpenCV_INCLUDE_D
 # ImageCLEF 2012/2013 loaders and writers (imageclef.cpp): JPEG/PNG codecs, PCD clouds via core/cloud.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs imgproc)
 target_link_libraries(hribench_core_image PUBLIC hribench_core_cloud PRIVATE ${OpenCV_LIBS})
+# Strict decoding (strict_decode.cpp): libjpeg with warnings as errors, PNG chunk CRCs via zlib.
+find_package(JPEG REQUIRED)
+find_package(ZLIB REQUIRED)
+target_link_libraries(hribench_core_image PRIVATE JPEG::JPEG ZLIB::ZLIB)

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/cloud/io.h"
+#include "core/image/strict_decode.h"
 #include "core/util/error.h"
 #include "core/util/fs.h"
 
@@ -67,6 +68,7 @@ std::string Encode(const cv::Mat& m, const std::string& ext, const std::vector<i
 cv::Mat Decode(const std::string& path, int flags) {
   if (!FileExists(path)) throw Error(StrCat(path, ": file does not exist"));
   const std::string bytes = ReadFile(path);
+  ValidateEncodedImage(bytes, path);  // OpenCV decodes truncated JPEGs without a word
   std::vector<uchar> buf(bytes.begin(), bytes.end());
   cv::Mat m = cv::imdecode(buf, flags);
   if (m.empty()) throw Error(StrCat(path, ": not a readable image (JPEG/PNG expected)"));

@@ -1,9 +1,9 @@
 #include "core/util/parallel.h"
 
-#include "core/util/read_observer.h"
-
 #include <atomic>
 #include <exception>
+
+#include "core/util/read_observer.h"
 
 namespace hribench {
 
