@@ -600,10 +600,11 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
   for (int64_t d : ctx.IntList("params.dictionary.sizes"))
     dict_sizes.push_back(static_cast<int>(d));
 
-  // File content hashes identify the frames in stage keys.
+  // File content hashes identify the frames in stage keys (from the runner's hash cache: a stat
+  // per unchanged file, not a read).
   std::vector<std::array<std::string, 2>> file_hash(all.size());
   ParallelFor(all.size(), threads, [&](size_t i) {
-    for (int t = 0; t < 2; ++t) file_hash[i][t] = Sha256Hex(ReadFile(all[i]->path[t]));
+    for (int t = 0; t < 2; ++t) file_hash[i][t] = ctx.InputHash(all[i]->path[t]);
   });
   auto read_grey = [&](const FrameRef& f, int t) {
     if (t == 1 && raw_depth) return image::DepthToGrey(imageclef::ReadDepth16(f.path[1]));

@@ -209,7 +209,7 @@ class FramePipeline {
 
   FrameFeatures Run(const FrameRef& f, const std::string& kind, bool want_grey) {
     FrameFeatures out;
-    const std::string file_hash = Sha256File(f.cloud_path);
+    const std::string file_hash = ctx_.InputHash(f.cloud_path);
     std::unique_ptr<PointCloud> cloud;
     double load_ms = 0;
     auto get_cloud = [&]() -> const PointCloud& {

@@ -143,6 +143,14 @@ std::vector<std::string> CsvStems(const std::string& dir) {
   return out;
 }
 
+// Timing tables (Table::timing, flagged in their .json) are measurements, never golden.
+bool IsTimingTable(const std::string& tables_dir, const std::string& stem) {
+  const std::string j = tables_dir + "/" + stem + ".json";
+  if (!FileExists(j)) return false;
+  const auto parsed = nlohmann::json::parse(ReadFile(j), nullptr, /*allow_exceptions=*/false);
+  return parsed.is_object() && parsed.value("timing", false);
+}
+
 std::string Num(double v) {
   char buf[40];
   std::snprintf(buf, sizeof(buf), "%.6g", v);
@@ -264,21 +272,20 @@ CheckReport CheckAgainstGolden(const CheckOptions& options) {
     }
     CompareTable(name, g, r, tols, &rep);
   }
+  // The other direction: a table the run produces that nobody checks is reported too.
+  for (const auto& name : CsvStems(tables_dir))
+    if (!golden_set.count(name) && !IsTimingTable(tables_dir, name))
+      rep.errors.push_back(name + ": run table missing from the golden folder (" +
+                           options.golden_dir + "/" + name + ".csv); bless it with hribench "
+                           "golden or check the run");
   return rep;
 }
 
 void WriteGolden(const std::string& run_dir, const std::string& golden_dir) {
   const std::string tables_dir = run_dir + "/tables";
   std::vector<std::string> stems;
-  for (const auto& s : CsvStems(tables_dir)) {
-    // Timing tables (Table::timing, flagged in their .json) are not reproducible: not golden.
-    const std::string j = tables_dir + "/" + s + ".json";
-    if (FileExists(j)) {
-      const auto parsed = nlohmann::json::parse(ReadFile(j), nullptr, /*allow_exceptions=*/false);
-      if (parsed.is_object() && parsed.value("timing", false)) continue;
-    }
-    stems.push_back(s);
-  }
+  for (const auto& s : CsvStems(tables_dir))
+    if (!IsTimingTable(tables_dir, s)) stems.push_back(s);
   if (stems.empty()) throw Error(tables_dir + ": no <name>.csv tables to bless");
   MakeDirs(golden_dir);
   for (const auto& s : stems)

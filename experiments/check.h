@@ -38,7 +38,8 @@ struct CheckReport {
   // "text differs" instead of the numeric part.
   std::vector<std::string> differences;
   // Structural problems: unreadable/malformed files, bad tolerances.yaml, a golden table missing
-  // from the run, a missing or extra column, a row count mismatch, no golden tables at all.
+  // from the run, a run table (other than a timing table) missing from the golden folder, a
+  // missing or extra column, a row count mismatch, no golden tables at all.
   std::vector<std::string> errors;
   bool ok() const { return differences.empty() && errors.empty(); }
 };

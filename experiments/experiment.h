@@ -76,6 +76,12 @@ class JobContext {
   Artifact Stage(const StageSpec& spec, const std::function<std::string()>& compute) {
     return Stage(spec, std::function<StageOutput()>([&] { return StageOutput{compute(), {}}; }));
   }
+  // Content hash (hex SHA-256) of a file the job depends on, recorded as one of its inputs, so a
+  // cached result is reused only while the file is unchanged. Taken from the runner's hash cache
+  // when the file's size, mtime and inode are those it was hashed with. Files read through
+  // ReadFile are recorded without this call; it is for files a job keys stages by but reads only
+  // when a stage must be computed. Throws hribench::Error when the file cannot be read.
+  virtual std::string InputHash(const std::string& path) = 0;
   // Folder for files a job wants to keep beside the tables (previews, plots of one frame).
   virtual std::string run_dir() const = 0;
 

@@ -21,6 +21,7 @@
 #include "core/util/log.h"
 #include "core/util/parallel.h"
 #include "core/util/timer.h"
+#include "experiments/inputs.h"
 #include "experiments/outputs.h"
 #include "experiments/report.h"
 
@@ -177,19 +178,29 @@ struct StageState {
   bool force = false;
   std::mutex mu;
   std::set<std::string> forced;  // keys recomputed in this process under --force
+  // "name key12" of stages recomputed because an input they read changed (for the run summary).
+  std::set<std::string> invalidated;
 };
 
 class LocalJobContext : public JobContext {
  public:
   LocalJobContext(const Job& job, const std::string& cache, std::ofstream* log,
-                  const std::string& run_dir, int threads, StageState* stages, JobRunInfo* info)
+                  const std::string& run_dir, int threads, StageState* stages, JobRunInfo* info,
+                  InputRecorder* inputs)
       : job_(job),
         cache_(cache),
         log_(log),
         run_dir_(run_dir),
         threads_(threads),
         stages_(stages),
-        info_(info) {}
+        info_(info),
+        inputs_(inputs) {}
+
+  std::string InputHash(const std::string& path) override {
+    const InputRecord r = inputs_->hashes()->Fingerprint(path);
+    inputs_->Add(r);
+    return r.sha256;
+  }
 
   const ParamMap& params() const override { return job_.params; }
   const std::string& job_hash() const override { return job_.hash; }
@@ -218,16 +229,26 @@ class LocalJobContext : public JobContext {
       must_compute = !stages_->forced.count(key);
     }
     Artifact art;
-    if (!must_compute && TryRead(bin, meta, key, &art)) return Reused(spec, art);
+    bool rejected = false;  // present but invalid: recomputed, and warned about once
+    if (!must_compute && TryRead(bin, meta, key, spec.name, &art, &rejected))
+      return Reused(spec, art);
     FileLock lock(StrCat(cache_, "/locks/stage-", key, ".lock"));
     if (stages_->force) {
       std::lock_guard<std::mutex> l(stages_->mu);
       must_compute = !stages_->forced.count(key);
     }
-    if (!must_compute && TryRead(bin, meta, key, &art)) return Reused(spec, art);
+    if (!must_compute && !rejected && TryRead(bin, meta, key, spec.name, &art, &rejected))
+      return Reused(spec, art);
     Timer t;
     art.key = key;
-    StageOutput out = compute();
+    // What the compute reads (on this thread and in its ParallelFors) is this stage's input list,
+    // and the job's.
+    InputRecorder stage_inputs(inputs_->hashes(), inputs_);
+    StageOutput out;
+    {
+      ScopedReadObserver observe(&stage_inputs);
+      out = compute();
+    }
     art.data = std::move(out.data);
     art.timings = std::move(out.timings);
     art.content_hash = Sha256Hex(art.data);
@@ -242,7 +263,8 @@ class LocalJobContext : public JobContext {
                         {"inputs", spec.input_hashes},
                         {"code_version", spec.code_version},
                         {"seconds", secs},
-                        {"timings", art.timings}};
+                        {"timings", art.timings},
+                        {"files", InputsToJson(stage_inputs.Sorted())}};
     WriteFileAtomic(meta, m.dump(1) + "\n");
     if (stages_->force) {
       std::lock_guard<std::mutex> l(stages_->mu);
@@ -254,23 +276,51 @@ class LocalJobContext : public JobContext {
   }
 
  private:
-  static bool TryRead(const std::string& bin, const std::string& meta, const std::string& key,
-                      Artifact* art) {
+  // Every read is verified: the sidecar's key, the bytes' size and SHA-256 against the sidecar,
+  // and the files the stage read when it was computed against the disk. A mismatch is a warning
+  // naming the file, and the stage is recomputed.
+  bool TryRead(const std::string& bin, const std::string& meta, const std::string& key,
+               const std::string& name, Artifact* art, bool* rejected) {
     if (!FileExists(meta) || !FileExists(bin)) return false;
+    *rejected = true;
+    ScopedReadObserver unobserved(nullptr);  // the cache is not an input of the job
+    std::string why;
     try {
       const nlohmann::json m = nlohmann::json::parse(ReadFile(meta));
       std::string data = ReadFile(bin);
-      if (m.at("key").get<std::string>() != key || m.at("size").get<size_t>() != data.size())
-        return false;
-      art->key = key;
-      art->content_hash = m.at("content_hash").get<std::string>();
-      art->data = std::move(data);
-      art->timings = m.value("timings", std::vector<double>{});
-      art->reused = true;
-      return true;
-    } catch (const std::exception&) {
-      return false;  // unreadable metadata: recompute
+      if (m.at("key").get<std::string>() != key) {
+        why = meta + ": sidecar names another key";
+      } else if (m.at("size").get<size_t>() != data.size()) {
+        why = StrCat(bin, ": ", data.size(), " bytes, its sidecar says ",
+                     m.at("size").get<size_t>());
+      } else if (Sha256Hex(data) != m.at("content_hash").get<std::string>()) {
+        why = bin + ": content does not match the sidecar's content_hash (damaged or edited)";
+      } else {
+        std::vector<InputRecord> files;
+        if (m.contains("files")) files = InputsFromJson(m.at("files"));
+        const std::vector<std::string> changed = inputs_->hashes()->Changed(files);
+        if (!changed.empty()) {
+          Log(StrCat("stage ", name, " ", Hex12(key), ": ", changed.size(),
+                     " input(s) changed (", changed[0], "); recomputing"));
+          std::lock_guard<std::mutex> lock(stages_->mu);
+          stages_->invalidated.insert(StrCat(name, " ", Hex12(key)));
+          return false;
+        }
+        for (const auto& f : files) inputs_->Add(f);
+        *rejected = false;
+        art->key = key;
+        art->content_hash = m.at("content_hash").get<std::string>();
+        art->data = std::move(data);
+        art->timings = m.value("timings", std::vector<double>{});
+        art->reused = true;
+        return true;
+      }
+    } catch (const std::exception& e) {
+      why = StrCat(meta, ": unreadable sidecar (", e.what(), ")");
     }
+    LOG_WARN("cache: ", why, "; recomputing stage ", name);
+    Log("cache: " + why + "; recomputing");
+    return false;
   }
   Artifact Reused(const StageSpec& spec, Artifact& art) {
     Record(spec, art.key, 0.0, true);
@@ -291,6 +341,7 @@ class LocalJobContext : public JobContext {
   int threads_;
   StageState* stages_;
   JobRunInfo* info_;
+  InputRecorder* inputs_;
   std::mutex mu_;
 };
 
@@ -520,16 +571,87 @@ std::string JobResultPath(const std::string& cache_dir, const std::string& exper
   return StrCat(cache_dir, "/jobs/", experiment, "/", hash.substr(0, 2), "/", hash, ".json");
 }
 
-bool ReadJobResult(const std::string& path, const std::string& hash, nlohmann::json* record) {
-  if (!FileExists(path)) return false;
-  try {
-    nlohmann::json r = nlohmann::json::parse(ReadFile(path));
-    if (r.at("hash").get<std::string>() != hash || !r.contains("result")) return false;
-    *record = std::move(r);
-    return true;
-  } catch (const std::exception&) {
-    return false;
+namespace {
+
+// SHA-256 of a job record without its "checksum" member: a hand-edited record fails it.
+std::string RecordChecksum(nlohmann::json rec) {
+  rec.erase("checksum");
+  return Sha256Hex(rec.dump());
+}
+
+// The path of the first non-finite number in `j` ("value", "per_scene[3].auc") and its text
+// (inf, -inf, nan) in *text; "" if every number is finite.
+std::string NonFiniteField(const nlohmann::json& j, const std::string& at, std::string* text) {
+  if (j.is_number_float()) {
+    const double v = j.get<double>();
+    if (std::isfinite(v)) return "";
+    *text = std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
+    return at.empty() ? "(the result)" : at;
   }
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::string f =
+          NonFiniteField(it.value(), at.empty() ? it.key() : at + "." + it.key(), text);
+      if (!f.empty()) return f;
+    }
+  } else if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i) {
+      const std::string f = NonFiniteField(j[i], StrCat(at, "[", i, "]"), text);
+      if (!f.empty()) return f;
+    }
+  }
+  return "";
+}
+
+std::mutex hashes_mu;
+
+// One hash cache and validation memo per cache folder for the whole process.
+InputHashes& ProcessInputHashes(const std::string& cache_dir) {
+  static std::map<std::string, std::unique_ptr<InputHashes>> by_cache;
+  std::lock_guard<std::mutex> lock(hashes_mu);
+  auto& h = by_cache[cache_dir];
+  if (!h) h = std::make_unique<InputHashes>(cache_dir);
+  return *h;
+}
+
+}  // namespace
+
+bool ReadJobResult(const std::string& path, const std::string& hash, nlohmann::json* record,
+                   std::string* why) {
+  if (!FileExists(path)) return false;
+  std::string reason;
+  try {
+    ScopedReadObserver unobserved(nullptr);
+    nlohmann::json r = nlohmann::json::parse(ReadFile(path));
+    if (r.at("hash").get<std::string>() != hash || !r.contains("result")) {
+      reason = path + ": job record of another job";
+    } else if (!r.contains("checksum") ||
+               r.at("checksum").get<std::string>() != RecordChecksum(r)) {
+      reason = path + ": job record fails its checksum (edited, damaged or from an older hribench)";
+      LOG_WARN("cache: ", reason, "; the job is recomputed");
+    } else {
+      if (r.contains("inputs")) {
+        // JobResultPath: <cache>/jobs/<experiment>/<hh>/<hash>.json
+        const std::string cache_dir =
+            fs::path(path).parent_path().parent_path().parent_path().parent_path().string();
+        const auto changed =
+            ProcessInputHashes(cache_dir).ManifestChanged(r.at("inputs").at("sha256"));
+        if (!changed.empty()) {
+          if (why)
+            *why = StrCat(changed.size(), " of its ", r.at("inputs").at("count").get<size_t>(),
+                          " input files changed (", changed[0], ")");
+          return false;
+        }
+      }
+      *record = std::move(r);
+      return true;
+    }
+  } catch (const std::exception& e) {
+    reason = StrCat(path, ": unreadable job record (", e.what(), ")");
+    LOG_WARN("cache: ", reason, "; the job is recomputed");
+  }
+  if (why) *why = reason;
+  return false;
 }
 
 static StageState& ProcessStageState() {
@@ -570,15 +692,31 @@ JobRunInfo ExecuteJob(const Experiment& experiment, const Job& job, const std::s
   log.flush();
   StageState& stages = ProcessStageState();
   if (force) stages.force = true;
-  LocalJobContext ctx(job, cache_dir, &log, run_dir, threads, &stages, &info);
+  InputHashes& hashes = ProcessInputHashes(cache_dir);
+  InputRecorder inputs(&hashes, nullptr);
+  LocalJobContext ctx(job, cache_dir, &log, run_dir, threads, &stages, &info, &inputs);
   Timer t;
   try {
-    nlohmann::json result = experiment.RunJob(ctx);
+    nlohmann::json result;
+    {
+      ScopedReadObserver observe(&inputs);  // every file the job reads is one of its inputs
+      result = experiment.RunJob(ctx);
+    }
     info.seconds = t.Seconds();
+    // nlohmann writes inf and nan as null: such a result would break aggregation on every rerun.
+    std::string bad;
+    if (const std::string field = NonFiniteField(result, "", &bad); !field.empty())
+      throw Error(StrCat("job ", Hex12(job.hash), " (", SweptText(job), "): result field '", field,
+                         "' is ", bad, ", not a finite number; the result is not cached"));
     nlohmann::json rec = {
         {"hash", job.hash}, {"experiment", experiment.name()}, {"params", ParamsJson(job.params)},
         {"seed", job.seed}, {"seconds", info.seconds},         {"result", std::move(result)}};
+    const std::vector<InputRecord> files = inputs.Sorted();
+    if (!files.empty())
+      rec["inputs"] = {{"sha256", hashes.SaveManifest(files)}, {"count", files.size()}};
+    rec["checksum"] = RecordChecksum(rec);
     WriteFileAtomic(result_path, rec.dump() + "\n", Durability::kDeferred);
+    info.inputs = files.size();
     info.ok = true;
     log << "--- ok in " << info.seconds << " s\n";
   } catch (const std::exception& ex) {
@@ -628,8 +766,22 @@ nlohmann::json BaseProvenance() {
   return p;
 }
 
-std::string MakeRunDir(const std::string& config_name, const std::string& out_dir) {
+std::string MakeRunDir(const std::string& config_name, const std::string& out_dir,
+                       const std::string& resolved_yaml) {
   if (!out_dir.empty()) {
+    std::error_code ec;
+    if (fs::is_directory(out_dir, ec) && !fs::is_empty(out_dir, ec)) {
+      // Rerunning the same config into its folder is a resume; anything else would mix runs.
+      const std::string prev = out_dir + "/config.resolved.yaml";
+      if (!FileExists(prev))
+        throw ConfigError(StrCat("--out ", out_dir,
+                                 ": folder is not empty and is not a hribench run folder (no "
+                                 "config.resolved.yaml); give an empty or new folder"));
+      if (ReadFile(prev) != resolved_yaml)
+        throw ConfigError(StrCat("--out ", out_dir, ": folder holds a run of another config (",
+                                 prev, " differs from this run's); give an empty or new folder, "
+                                 "or remove it"));
+    }
     MakeDirs(out_dir);
     return out_dir;
   }
@@ -774,29 +926,54 @@ int RunLocal(const RunOptions& options) {
   }
   const std::string cache = ResolveCacheDir(options.cache_dir);
   MakeDirs(cache);
-  const std::string run_dir = MakeRunDir(plan.config_name, options.out_dir);
+  std::string run_dir;
+  try {
+    run_dir = MakeRunDir(plan.config_name, options.out_dir, plan.resolved_yaml);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
   WriteFileAtomic(run_dir + "/config.resolved.yaml", plan.resolved_yaml);
   const auto start = std::chrono::system_clock::now();
   Timer wall;
 
-  // Jobs already in the cache are reused without scheduling.
+  // Jobs already in the cache are reused without scheduling: their records are verified and the
+  // files they read re-validated (one stat per file while it is unchanged).
   std::vector<const Job*> pending;
+  std::vector<std::string> invalidated;  // jobs whose inputs changed since they were cached
   size_t reused = 0;
   nlohmann::json record;
   for (const Job& j : plan.jobs) {
-    if (!options.force && ReadJobResult(JobResultPath(cache, name, j.hash), j.hash, &record)) {
+    std::string why;
+    if (!options.force &&
+        ReadJobResult(JobResultPath(cache, name, j.hash), j.hash, &record, &why)) {
       ++reused;
     } else {
+      if (!why.empty()) invalidated.push_back(StrCat(Hex12(j.hash), " ", SweptText(j), ": ", why));
       pending.push_back(&j);
     }
   }
+  const double validate_seconds = wall.Seconds();
   const int threads = options.jobs > 0 ? options.jobs : HardwareThreads();
-  if (!options.quiet)
+  const std::set<std::string> changed_inputs = ProcessInputHashes(cache).changed_paths();
+  if (!options.quiet) {
     std::fprintf(stderr,
                  "hribench run %s: experiment %s, %zu jobs (%zu cached, %zu to run) on %d "
                  "threads\nrun folder: %s\ncache: %s\n",
                  options.config_path.c_str(), name.c_str(), plan.jobs.size(), reused,
                  pending.size(), threads, run_dir.c_str(), cache.c_str());
+    if (!changed_inputs.empty() || !invalidated.empty()) {
+      std::fprintf(stderr, "inputs: %zu changed since cached; %zu cached jobs invalidated\n",
+                   changed_inputs.size(), invalidated.size());
+      size_t shown = 0;
+      for (const auto& p : changed_inputs)
+        if (shown++ < 10) std::fprintf(stderr, "  changed: %s\n", p.c_str());
+      shown = 0;
+      for (const auto& j : invalidated)
+        if (shown++ < 10) std::fprintf(stderr, "  invalidated job %s\n", j.c_str());
+      if (invalidated.size() > 10) std::fprintf(stderr, "  ... (all in provenance.json)\n");
+    }
+  }
   Progress progress(plan.jobs.size(), reused, options.quiet);
   std::vector<JobRunInfo> infos(plan.jobs.size());
   std::atomic<bool> stop{false};
@@ -833,6 +1010,7 @@ int RunLocal(const RunOptions& options) {
     }
   }
   std::vector<std::string> failed;
+  std::vector<std::pair<std::string, std::vector<const Job*>>> by_error;  // first-seen order
   int stages_computed = 0, stages_reused = 0, jobs_computed = 0, jobs_reused_late = 0;
   nlohmann::json job_times = nlohmann::json::array();
   for (const Job* j : pending) {
@@ -841,9 +1019,14 @@ int RunLocal(const RunOptions& options) {
     stages_reused += i.stages_reused;
     if (i.ok && i.reused) ++jobs_reused_late;
     if (i.ok && !i.reused) ++jobs_computed;
-    if (!i.ok && !i.error.empty())
+    if (!i.ok && !i.error.empty()) {
       failed.push_back(StrCat(Hex12(j->hash), " ", SweptText(*j), ": ", i.error, " (log ", run_dir,
                               "/logs/", Hex12(j->hash), ".log)"));
+      auto g = std::find_if(by_error.begin(), by_error.end(),
+                            [&](const auto& e) { return e.first == i.error; });
+      if (g == by_error.end()) g = by_error.insert(by_error.end(), {i.error, {}});
+      g->second.push_back(j);
+    }
     if (!i.reused && (i.ok || !i.error.empty()))
       job_times.push_back(
           {{"hash", j->hash}, {"seconds", i.seconds}, {"ok", i.ok}, {"stages", i.stage_times}});
@@ -870,13 +1053,57 @@ int RunLocal(const RunOptions& options) {
   prov["seeds"] = seeds;
   prov["job_times"] = job_times;
   prov["cache"] = cache;
+  {
+    StageState& st = ProcessStageState();
+    std::lock_guard<std::mutex> lock(st.mu);
+    prov["inputs"] = {{"changed", changed_inputs},
+                      {"jobs_invalidated", invalidated},
+                      {"stages_invalidated", st.invalidated},
+                      {"validation_seconds", validate_seconds}};
+  }
+  prov["failed"] = failed;
+
+  // Failures are listed and logged before anything else can go wrong (aggregation, a full disk),
+  // and also under --quiet. A cause shared by many jobs (a dataset pattern matching no file) is
+  // printed once with the number of jobs.
+  auto print_failures = [&] {
+    for (const auto& [error, jobs] : by_error) {
+      const Job& j0 = *jobs.front();
+      const std::string log0 = StrCat(run_dir, "/logs/", Hex12(j0.hash), ".log");
+      if (jobs.size() == 1) {
+        std::fprintf(stderr, "  failed: %s %s: %s (log %s)\n", Hex12(j0.hash).c_str(),
+                     SweptText(j0).c_str(), error.c_str(), log0.c_str());
+      } else {
+        std::fprintf(stderr, "  failed: %zu jobs: %s (logs %s/logs/, e.g. %s)\n", jobs.size(),
+                     error.c_str(), run_dir.c_str(), log0.c_str());
+      }
+    }
+  };
+  if (!failed.empty()) {
+    std::string text;
+    for (const auto& f : failed) text += f + "\n";
+    try {
+      WriteFileAtomic(run_dir + "/failed.txt", text);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: cannot write %s/failed.txt: %s\n", run_dir.c_str(), e.what());
+    }
+    std::fprintf(stderr, "%zu of %zu jobs failed:\n", failed.size(), plan.jobs.size());
+    print_failures();
+  }
 
   AggregateInfo agg;
   try {
     agg = AggregateRun(plan, cache, run_dir, prov, failed);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: aggregation failed: %s\n", e.what());
-    WriteFileAtomic(run_dir + "/provenance.json", prov.dump(2) + "\n");
+    if (!failed.empty()) {
+      std::fprintf(stderr, "(with %zu failed jobs, listed above and in %s/failed.txt)\n",
+                   failed.size(), run_dir.c_str());
+    }
+    try {
+      WriteFileAtomic(run_dir + "/provenance.json", prov.dump(2) + "\n");
+    } catch (const std::exception&) {
+    }
     return 1;
   }
   prov["end"] = IsoTime(std::chrono::system_clock::now());
@@ -890,7 +1117,15 @@ int RunLocal(const RunOptions& options) {
                  plan.jobs.size(), jobs_computed, reused + jobs_reused_late, failed.size(),
                  skipped ? StrCat(", ", skipped, " skipped (--fail-fast)").c_str() : "",
                  stages_computed, stages_reused, wall.Seconds());
-    for (const auto& f : failed) std::fprintf(stderr, "  failed: %s\n", f.c_str());
+    const auto& stale = prov["inputs"]["stages_invalidated"];
+    if (!stale.empty()) {
+      std::fprintf(stderr, "stages recomputed because their inputs changed: %zu\n", stale.size());
+      for (size_t k = 0; k < stale.size() && k < 10; ++k)
+        std::fprintf(stderr, "  %s\n", stale[k].get<std::string>().c_str());
+    }
+    if (!failed.empty())
+      std::fprintf(stderr, "%zu failed jobs are listed above and in %s/failed.txt\n",
+                   failed.size(), run_dir.c_str());
     std::fprintf(stderr, "results: %s\n", run_dir.c_str());
   }
   return failed.empty() && skipped == 0 ? 0 : 1;

@@ -67,8 +67,12 @@ std::string ResolveCacheDir(const std::string& flag);
 // Path of a job's result record in the cache.
 std::string JobResultPath(const std::string& cache_dir, const std::string& experiment,
                           const std::string& hash);
-// Reads and validates a job result record; false if missing or invalid (then it is recomputed).
-bool ReadJobResult(const std::string& path, const std::string& hash, nlohmann::json* record);
+// Reads and validates a job result record; false if missing or invalid (then it is recomputed):
+// its checksum (a hand-edited or damaged record is warned about), its job hash, and the files
+// the job read (stat first, rehashed only when size, mtime or inode changed). `why` receives the
+// reason a present record is not used ("2 of its 14 input files changed (/abs/path)").
+bool ReadJobResult(const std::string& path, const std::string& hash, nlohmann::json* record,
+                   std::string* why = nullptr);
 
 // Runs one job in this process (used by the local executor and by Slurm tasks). Writes the
 // result record atomically; returns true on success. `log_path` receives the job's log.
@@ -78,6 +82,7 @@ struct JobRunInfo {
   double seconds = 0.0;
   std::string error;
   int stages_computed = 0, stages_reused = 0;
+  size_t inputs = 0;  // files the job read (recorded in its result record)
   nlohmann::json stage_times;  // [{name, key, seconds, reused}]
 };
 JobRunInfo ExecuteJob(const Experiment& experiment, const Job& job, const std::string& cache_dir,
@@ -100,7 +105,10 @@ int RunLocal(const RunOptions& options);
 // Provenance common to every run folder: git commit/dirty, compiler, libraries, machine, cores.
 nlohmann::json BaseProvenance();
 
-// Creates results/runs/<name>/<timestamp> (or uses `out_dir`) and the `latest` symlink.
-std::string MakeRunDir(const std::string& config_name, const std::string& out_dir);
+// Creates results/runs/<name>/<timestamp> (or uses `out_dir`) and the `latest` symlink. A
+// non-empty `out_dir` is used only if it holds a run of the same resolved config (a resume);
+// otherwise ConfigError, so a run folder never mixes two runs' tables.
+std::string MakeRunDir(const std::string& config_name, const std::string& out_dir,
+                       const std::string& resolved_yaml);
 
 }  // namespace hribench::exp

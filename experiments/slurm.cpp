@@ -611,7 +611,23 @@ int RunSlurmAggregate(const std::string& manifest_path) {
   nlohmann::json seeds = nlohmann::json::object();
   for (const Job& j : plan.jobs) seeds[j.hash] = j.seed;
   prov["seeds"] = seeds;
-  const AggregateInfo agg = AggregateRun(plan, m.cache, m.run_dir, prov, failed);
+  // Failures first (printed and in failed.txt), whatever aggregation does after.
+  if (!failed.empty()) {
+    std::string text;
+    for (const auto& f : failed) text += f + "\n";
+    WriteFileAtomic(m.run_dir + "/failed.txt", text);
+    std::printf("%zu of %zu jobs without a result:\n", failed.size(), plan.jobs.size());
+    for (const auto& f : failed) std::printf("  failed: %s\n", f.c_str());
+    std::fflush(stdout);
+  }
+  AggregateInfo agg;
+  try {
+    agg = AggregateRun(plan, m.cache, m.run_dir, prov, failed);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: aggregation failed: %s (with %zu failed jobs, listed above and in %s/failed.txt)\n",
+                 e.what(), failed.size(), m.run_dir.c_str());
+    return 1;
+  }
   prov["jobs"] = {{"total", plan.jobs.size()},
                   {"with_result", plan.jobs.size() - agg.missing},
                   {"missing", agg.missing}};
@@ -625,7 +641,6 @@ int RunSlurmAggregate(const std::string& manifest_path) {
   WriteFileAtomic(slurm_dir + "/aggregate.json", done.dump(2) + "\n");
   std::printf("aggregated %zu jobs into %s: %zu without a result\n", plan.jobs.size(),
               m.run_dir.c_str(), agg.missing);
-  for (const auto& f : failed) std::printf("  failed: %s\n", f.c_str());
   return agg.missing == 0 ? 0 : 1;
 }
 
@@ -748,7 +763,7 @@ int RunSlurm(const RunOptions& run, const SlurmOptions& slurm) {
   // Ask the cluster before writing anything: no half-made submission when Slurm is unreachable.
   const long max_array =
       tasks.empty() ? 0 : ParseMaxArraySize(SlurmCommand({"scontrol", "show", "config"}));
-  const std::string run_dir = Absolute(MakeRunDir(plan.config_name, run.out_dir));
+  const std::string run_dir = Absolute(MakeRunDir(plan.config_name, run.out_dir, plan.resolved_yaml));
   const std::string slurm_dir = SlurmDir(run_dir);
   const std::string sub_path = slurm_dir + "/submitted.json";
   if (FileExists(sub_path)) {  // resubmission into the same folder: the previous must be over
