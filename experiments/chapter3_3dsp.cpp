@@ -480,7 +480,7 @@ class Chapter3SpExperiment : public Experiment {
     using L = std::vector<Value>;
     return {
         {"dataset.root", ParamType::kString, Value("data/imageclef2013-synth"), {}, {}, {},
-         "ImageCLEF 2013 layout root (synthetic or real)"},
+         "ImageCLEF 2013 layout root (synthetic or real)", /*is_path=*/true},
         {"dataset.training", ParamType::kStringList, Value(L{"training1", "training2"}), {}, {}, {},
          "training sequences"},
         {"dataset.tests", ParamType::kStringList, Value(L{"test"}), {}, {}, {}, "test sequences"},

@@ -155,6 +155,7 @@ class Chapter5 : public Experiment {
         "folder of one benchmark dataset (index.json + models/scenes/gt/configs), "
         "e.g. data/tombari/random_views; with dataset.layout.mode=patterns the folder the "
         "patterns are relative to (a copy of the real benchmark: configs/datasets/tombari-real*)");
+    s.back().is_path = true;
     add("dataset.name", ParamType::kString, Value(""), {}, {},
         "dataset label in tables; empty: from the root's last folder (random_views -> Random "
         "Views, the thesis's Table 5.1 names)");

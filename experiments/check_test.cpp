@@ -145,6 +145,21 @@ TEST_CASE("Structural problems are errors") {
     REQUIRE(r.errors.size() == 1);
     CHECK(r.errors[0].find("table_sizes: golden table missing from the run") != std::string::npos);
   }
+  SECTION("run table missing from the golden folder (timing tables excepted)") {
+    Fixture f;
+    Table extra = Fixture::Sizes();
+    extra.name = "table_new";
+    WriteTable(extra, f.run + "/tables");
+    Table timing = Fixture::Sizes();
+    timing.name = "table_timing";
+    timing.timing = true;
+    WriteTable(timing, f.run + "/tables");
+    const CheckReport r = f.Check();
+    CHECK(!r.ok());
+    REQUIRE(r.errors.size() == 1);
+    CHECK(r.errors[0].find("table_new: run table missing from the golden folder (" + f.golden +
+                           "/table_new.csv)") != std::string::npos);
+  }
   SECTION("missing and extra columns") {
     Fixture f;
     Table t = Fixture::Sizes();

@@ -27,6 +27,9 @@ struct ParamSpec {
   std::optional<double> min, max;    // inclusive range for numbers (each element for lists)
   std::vector<std::string> choices;  // allowed values for kEnum (and each kStringList element)
   std::string doc;                   // meaning, unit, thesis section
+  // A file or folder (kString) relative to the working directory, such as dataset.root: a cached
+  // job is reused only while the value still resolves to the same canonical absolute path.
+  bool is_path = false;
 };
 
 // A stage request: an expensive intermediate keyed by (name, params, input hashes, code version).

@@ -630,6 +630,17 @@ bool ReadJobResult(const std::string& path, const std::string& hash, nlohmann::j
       reason = path + ": job record fails its checksum (edited, damaged or from an older hribench)";
       LOG_WARN("cache: ", reason, "; the job is recomputed");
     } else {
+      // A relative dataset.root run from another working directory names other files.
+      if (r.contains("paths"))
+        for (const auto& [key, v] : r.at("paths").items()) {
+          const std::string now = InputHashes::Canonical(v.at(0).get<std::string>());
+          if (now != v.at(1).get<std::string>()) {
+            if (why)
+              *why = StrCat(key, " '", v.at(0).get<std::string>(), "' now resolves to ", now,
+                            ", cached for ", v.at(1).get<std::string>());
+            return false;
+          }
+        }
       if (r.contains("inputs")) {
         // JobResultPath: <cache>/jobs/<experiment>/<hh>/<hash>.json
         const std::string cache_dir =
@@ -711,6 +722,15 @@ JobRunInfo ExecuteJob(const Experiment& experiment, const Job& job, const std::s
     nlohmann::json rec = {
         {"hash", job.hash}, {"experiment", experiment.name()}, {"params", ParamsJson(job.params)},
         {"seed", job.seed}, {"seconds", info.seconds},         {"result", std::move(result)}};
+    nlohmann::json paths = nlohmann::json::object();  // path parameters, resolved
+    for (const ParamSpec& spec : experiment.params()) {
+      auto it = job.params.find(spec.key);
+      if (!spec.is_path || it == job.params.end() || !it->second.is_string() ||
+          it->second.as_string().empty())
+        continue;
+      paths[spec.key] = {it->second.as_string(), InputHashes::Canonical(it->second.as_string())};
+    }
+    if (!paths.empty()) rec["paths"] = paths;
     const std::vector<InputRecord> files = inputs.Sorted();
     if (!files.empty())
       rec["inputs"] = {{"sha256", hashes.SaveManifest(files)}, {"count", files.size()}};

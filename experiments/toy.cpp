@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "core/util/error.h"
+#include "core/util/fs.h"
 #include "core/util/rng.h"
 #include "core/util/timer.h"
 #include "experiments/experiment.h"
@@ -30,6 +31,9 @@ class ToyExperiment : public Experiment {
   std::vector<ParamSpec> params() const override {
     return {
         {"dataset.name", ParamType::kString, Value("none"), {}, {}, {}, "label only"},
+        {"dataset.file", ParamType::kString, Value(""), {}, {}, {},
+         "optional text file holding a number added to value (tests input fingerprints)",
+         /*is_path=*/true},
         {"params.x", ParamType::kInt, Value(1), -1000000, 1000000, {}, "the number squared"},
         {"params.y", ParamType::kReal, Value(1.0), {}, {}, {}, "multiplier"},
         {"params.work_ms", ParamType::kInt, Value(0), 0, 600000, {}, "sleep per job (ms)"},
@@ -79,9 +83,18 @@ class ToyExperiment : public Experiment {
     }
     if (const int64_t ms = ctx.Int("params.work_ms"); ms > 0)
       std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    double offset = 0;
+    if (const std::string& file = ctx.Str("dataset.file"); !file.empty()) {
+      const std::string text = ReadFile(file);
+      try {
+        offset = std::stod(text);
+      } catch (const std::exception&) {
+        throw Error(StrCat(file, ": expected a number (dataset.file), got '", text, "'"));
+      }
+    }
     Rng rng(ctx.seed());
     return {{"x", x},
-            {"value", static_cast<double>(sq) * ctx.Real("params.y")},
+            {"value", static_cast<double>(sq) * ctx.Real("params.y") + offset},
             {"draw", rng.Uniform()}};
   }
 

@@ -68,7 +68,7 @@ std::string Encode(const cv::Mat& m, const std::string& ext, const std::vector<i
 cv::Mat Decode(const std::string& path, int flags) {
   if (!FileExists(path)) throw Error(StrCat(path, ": file does not exist"));
   const std::string bytes = ReadFile(path);
-  ValidateEncodedImage(bytes, path);  // OpenCV decodes truncated JPEGs without a word
+  image::ValidateEncodedImage(bytes, path);  // OpenCV decodes truncated JPEGs silently
   std::vector<uchar> buf(bytes.begin(), bytes.end());
   cv::Mat m = cv::imdecode(buf, flags);
   if (m.empty()) throw Error(StrCat(path, ": not a readable image (JPEG/PNG expected)"));

@@ -120,6 +120,37 @@ TEST_CASE("image codecs round trip: PNG exact, JPEG close, 16-bit depth exact") 
   REQUIRE(EncodeJpeg(im, 90) == EncodeJpeg(im, 90));
 }
 
+TEST_CASE("images are decoded strictly: truncated, corrupt and empty files are errors naming them") {
+  const std::string dir = TempDir("strict");
+  const ImageU8 im = Gradient(64, 48);
+  const std::string jpg = EncodeJpeg(im, 90);
+  const std::string png = EncodePng(im);
+  auto write = [&](const std::string& name, const std::string& bytes) {
+    WriteFileAtomic(dir + "/" + name, bytes);
+    return dir + "/" + name;
+  };
+  // Cut to 50% and 16%: OpenCV alone decodes these without a word.
+  for (double keep : {0.5, 0.16}) {
+    const std::string p = write("cut.jpg", jpg.substr(0, static_cast<size_t>(jpg.size() * keep)));
+    REQUIRE_THROWS_WITH(ReadRgb(p), Catch::StartsWith(p + ": corrupt or truncated JPEG ("));
+    const std::string q = write("cut.png", png.substr(0, static_cast<size_t>(png.size() * keep)));
+    REQUIRE_THROWS_WITH(ReadRgb(q), Catch::StartsWith(q + ": truncated PNG"));
+  }
+  // Bytes changed in the middle of the entropy-coded data: a libjpeg warning, an error here.
+  std::string bad = jpg;
+  for (size_t i = bad.size() / 2; i < bad.size() / 2 + 16; ++i) bad[i] = '\xFF';
+  REQUIRE_THROWS_WITH(ReadRgb(write("bad.jpg", bad)), Catch::Contains("bad.jpg: corrupt or truncated JPEG"));
+  std::string badpng = png;
+  badpng[badpng.size() / 2] = static_cast<char>(badpng[badpng.size() / 2] ^ 0x55);
+  REQUIRE_THROWS_WITH(ReadRgb(write("bad.png", badpng)), Catch::Contains("bad.png: corrupt PNG (CRC mismatch in chunk IDAT"));
+  REQUIRE_THROWS_WITH(ReadRgb(write("empty.jpg", "")),
+                      Catch::Equals(dir + "/empty.jpg: empty file (0 bytes); expected a JPEG or PNG image"));
+  REQUIRE_THROWS_WITH(ReadRgb(write("text.jpg", "hello")), Catch::Contains("text.jpg: not a JPEG or PNG image"));
+  // Intact files still decode, to the same pixels as before.
+  REQUIRE(ReadRgb(write("ok.png", png)).data == im.data);
+  REQUIRE(ReadRgb(write("ok.jpg", jpg)).width == 64);
+}
+
 TEST_CASE("LoadSequence resolves files and names list and line of a missing file") {
   const std::string root = TempDir("seq");
   const LayoutPatterns p = DefaultPatterns(Edition::k2012);
