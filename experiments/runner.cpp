@@ -608,8 +608,10 @@ std::mutex hashes_mu;
 // One hash cache and validation memo per cache folder for the whole process.
 InputHashes& ProcessInputHashes(const std::string& cache_dir) {
   static std::map<std::string, std::unique_ptr<InputHashes>> by_cache;
+  std::string key = fs::absolute(cache_dir).lexically_normal().string();
+  while (key.size() > 1 && key.back() == '/') key.pop_back();
   std::lock_guard<std::mutex> lock(hashes_mu);
-  auto& h = by_cache[cache_dir];
+  auto& h = by_cache[key];
   if (!h) h = std::make_unique<InputHashes>(cache_dir);
   return *h;
 }
@@ -646,7 +648,7 @@ bool ReadJobResult(const std::string& path, const std::string& hash, nlohmann::j
         const std::string cache_dir =
             fs::path(path).parent_path().parent_path().parent_path().parent_path().string();
         const auto changed =
-            ProcessInputHashes(cache_dir).ManifestChanged(r.at("inputs").at("sha256"));
+            ProcessInputHashes(cache_dir).ManifestChanged(r.at("inputs").at("sha256").get<std::string>());
         if (!changed.empty()) {
           if (why)
             *why = StrCat(changed.size(), " of its ", r.at("inputs").at("count").get<size_t>(),

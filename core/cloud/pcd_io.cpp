@@ -12,6 +12,7 @@
 #include "core/cloud/io.h"
 #include "core/util/error.h"
 #include "core/util/fs.h"
+#include "core/util/read_observer.h"
 
 namespace hribench::cloud {
 
@@ -283,7 +284,11 @@ void SaveWith(const std::string& path, const PointCloud& in, PcdFormat format,
   }
   if (rc < 0) throw Error(StrCat(path, ": PCL could not write the PCD file"));
   // Re-write through WriteFileAtomic for fsync + atomic rename semantics.
-  const std::string bytes = ReadFile(tmp);
+  std::string bytes;
+  {
+    ScopedReadObserver none(nullptr);  // our own temp file, not an input of whoever writes
+    bytes = ReadFile(tmp);
+  }
   std::filesystem::remove(tmp);
   WriteFileAtomic(path, bytes);
 }
