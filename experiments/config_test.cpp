@@ -77,19 +77,13 @@ TEST_CASE("Command-line overrides set and sweep, cartesian with the config's swe
   CHECK_THAT(PlanError(p, {"y=1,1.0"}), Catch::Contains("is listed twice"));
   CHECK_THAT(PlanError(p, {"x=3", "x=4"}),
              Catch::Contains("'params.x' is set twice ('x=3' and 'x=4')"));
-  const auto sw = d.Write("sw.yaml", "experiment: toy
-sweep:
-  x: [1, 2, 1]
-");
+  const auto sw = d.Write("sw.yaml", "experiment: toy\nsweep:\n  x: [1, 2, 1]\n");
   CHECK_THAT(PlanError(sw), Catch::Contains("sw.yaml:3:13: sweep 'x': value 1 is listed twice"));
 }
 
 TEST_CASE("An override whose value starts with '{' is a string, not a YAML mapping") {
   ConfigDir d;
-  const auto p = d.Write("c5.yaml", "experiment: chapter5
-dataset:
-  root: data/x
-");
+  const auto p = d.Write("c5.yaml", "experiment: chapter5\ndataset:\n  root: data/x\n");
   Plan plan = MakePlan(p, {"dataset.layout.config_scene_file={dir}/{stem}{ext}"});
   CHECK(plan.base.at("dataset.layout.config_scene_file").as_string() == "{dir}/{stem}{ext}");
   Plan quoted = MakePlan(p, {"dataset.layout.config_scene_file='{stem}.ini'"});
@@ -98,32 +92,20 @@ dataset:
 
 TEST_CASE("Config messages: include chains, directories, articles, non-finite numbers") {
   ConfigDir d;
-  d.Write("a.yaml", "defaults: [b]
-experiment: toy
-");
-  d.Write("b.yaml", "defaults: [a]
-");
+  d.Write("a.yaml", "defaults: [b]\nexperiment: toy\n");
+  d.Write("b.yaml", "defaults: [a]\n");
   const std::string cyc = PlanError(d.path + "/a.yaml");
   CHECK_THAT(cyc, Catch::Contains("include cycle: " + fs::canonical(d.path + "/a.yaml").string() +
                                   " -> " + fs::canonical(d.path + "/b.yaml").string() + " -> " +
                                   fs::canonical(d.path + "/a.yaml").string()));
   CHECK_THAT(cyc, !Catch::Contains("includes itself"));
   CHECK_THAT(PlanError(d.path), Catch::Contains(d.path + ": is a directory; expected a YAML config"));
-  const auto r = d.Write("r.yaml", "experiment: toy
-params:
-  x: 2000000
-");
+  const auto r = d.Write("r.yaml", "experiment: toy\nparams:\n  x: 2000000\n");
   CHECK_THAT(PlanError(r), Catch::Contains("value 2000000 out of range: expected an integer in ["));
-  const auto m = d.Write("m.yaml", "experiment: toy
-params:
-  x: {a: 1}
-");
+  const auto m = d.Write("m.yaml", "experiment: toy\nparams:\n  x: {a: 1}\n");
   CHECK_THAT(PlanError(m), Catch::Contains("expected an integer, got a mapping"));
   for (const char* v : {".inf", "-.inf", ".nan", "inf", "nan"}) {
-    const auto f = d.Write("f.yaml", std::string("experiment: toy
-params:
-  y: ") + v + "
-");
+    const auto f = d.Write("f.yaml", std::string("experiment: toy\nparams:\n  y: ") + v + "\n");
     CHECK_THAT(PlanError(f), Catch::Contains("'params.y': value " + std::string(v) +
                                              ": expected a finite number"));
   }
