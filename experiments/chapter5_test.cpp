@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -102,5 +103,36 @@ TEST_CASE("chapter5 end to end on a tiny Retrieval dataset") {
   INFO(c.out);
   REQUIRE(c.code == 0);
   CHECK(c.out.find("stages: 0 computed") != std::string::npos);
+
+  // Swap two scene files in place: the cache sees the data. Both jobs' inputs changed, they are
+  // recomputed, and the tables are those of a fresh cache. The scene stages are keyed by the
+  // clouds' content, so the swapped clouds' stages are found in the cache: nothing else reruns.
+  std::vector<std::string> scenes;
+  for (const auto& e : fs::directory_iterator(d + "/data/retrieval/scenes/0.1"))
+    if (e.path().extension() == ".ply") scenes.push_back(e.path().string());
+  std::sort(scenes.begin(), scenes.end());
+  REQUIRE(scenes.size() >= 2);
+  const std::string s0 = ReadFile(scenes[0]), s1 = ReadFile(scenes[1]);
+  REQUIRE(s0 != s1);
+  WriteFileAtomic(scenes[0], s1);
+  WriteFileAtomic(scenes[1], s0);
+  Result sw = Run("run " + d + "/c5.yaml --jobs 2 --cache " + d + "/c1 --out " + d + "/r4");
+  INFO(sw.out);
+  REQUIRE(sw.code == 0);
+  CHECK(sw.out.find("inputs: 2 changed since cached; 4 cached jobs invalidated") !=
+        std::string::npos);
+  CHECK(sw.out.find("changed: " + fs::canonical(scenes[0]).string()) != std::string::npos);
+  CHECK(sw.out.find("4 computed, 0 reused") != std::string::npos);
+  CHECK(sw.out.find("stages: 0 computed") != std::string::npos);
+  Result fresh = Run("run " + d + "/c5.yaml --jobs 2 --quiet --cache " + d + "/c3 --out " + d + "/r5");
+  REQUIRE(fresh.code == 0);
+  for (const char* t : {"table_5_repeatability", "table_5_1_best_selection",
+                        "table_5_1_all_configurations", "table_5_matching_auc"}) {
+    const std::string f = std::string("/tables/") + t + ".csv";
+    CHECK(ReadFile(d + "/r4" + f) == ReadFile(d + "/r5" + f));
+  }
+  // A second rerun reuses everything again.
+  Result again = Run("run " + d + "/c5.yaml --jobs 2 --cache " + d + "/c1 --out " + d + "/r4");
+  CHECK(again.out.find("4 jobs (4 cached, 0 to run)") != std::string::npos);
   fs::remove_all(d);
 }
