@@ -136,9 +136,10 @@ TEST_CASE("images are decoded strictly: truncated, corrupt and empty files are e
     const std::string q = write("cut.png", png.substr(0, static_cast<size_t>(png.size() * keep)));
     REQUIRE_THROWS_WITH(ReadRgb(q), Catch::StartsWith(q + ": truncated PNG"));
   }
-  // Bytes changed in the middle of the entropy-coded data: a libjpeg warning, an error here.
+  // A stray marker in the middle of the entropy-coded data: libjpeg only warns ("Corrupt JPEG
+  // data: premature end of data segment") and fills the rest with grey; an error here.
   std::string bad = jpg;
-  for (size_t i = bad.size() / 2; i < bad.size() / 2 + 16; ++i) bad[i] = '\xFF';
+  bad.insert(bad.size() / 2, "\xFF\xD3");
   REQUIRE_THROWS_WITH(ReadRgb(write("bad.jpg", bad)), Catch::Contains("bad.jpg: corrupt or truncated JPEG"));
   std::string badpng = png;
   badpng[badpng.size() / 2] = static_cast<char>(badpng[badpng.size() / 2] ^ 0x55);
