@@ -62,7 +62,7 @@ TEST_CASE("chapter5 end to end on a tiny Retrieval dataset") {
   Result g = Run("data tombari --config " + src + "/configs/datasets/tombari-small.yaml --out " +
                  d + "/data meshes_dir=" + meshes +
                  " 'models=[bunny00,armadillo]' max_model_vertices=1500 'datasets=[retrieval]'"
-                 " 'noise_levels_mr=[0.1]' previews=0");
+                 " 'noise_levels_mr=[0.1,0.3]' previews=0");
   INFO(g.out);
   REQUIRE(g.code == 0);
   WriteFileAtomic(d + "/c5.yaml",
@@ -104,32 +104,38 @@ TEST_CASE("chapter5 end to end on a tiny Retrieval dataset") {
   REQUIRE(c.code == 0);
   CHECK(c.out.find("stages: 0 computed") != std::string::npos);
 
-  // Swap two scene files in place: the cache sees the data. Both jobs' inputs changed, they are
-  // recomputed, and the tables are those of a fresh cache. The scene stages are keyed by the
-  // clouds' content, so the swapped clouds' stages are found in the cache: nothing else reruns.
-  std::vector<std::string> scenes;
-  for (const auto& e : fs::directory_iterator(d + "/data/retrieval/scenes/0.1"))
-    if (e.path().extension() == ".ply") scenes.push_back(e.path().string());
-  std::sort(scenes.begin(), scenes.end());
-  REQUIRE(scenes.size() >= 2);
-  const std::string s0 = ReadFile(scenes[0]), s1 = ReadFile(scenes[1]);
+  // Swap two scene files in place (scene_000 at noise 0.1 and at 0.3: same pose, so the ground
+  // truth still holds). The cache sees the data: the jobs that read the changed file are
+  // recomputed, the stages of the scene whose cloud changed are computed, those of the other
+  // scenes and the models are reused, and the tables are those of a fresh cache.
+  const std::string lo = d + "/data/retrieval/scenes/0.1/scene_000.ply";
+  const std::string hi = d + "/data/retrieval/scenes/0.3/scene_000.ply";
+  const std::string s0 = ReadFile(lo), s1 = ReadFile(hi);
   REQUIRE(s0 != s1);
-  WriteFileAtomic(scenes[0], s1);
-  WriteFileAtomic(scenes[1], s0);
+  WriteFileAtomic(lo, s1);
+  WriteFileAtomic(hi, s0);
   Result sw = Run("run " + d + "/c5.yaml --jobs 2 --cache " + d + "/c1 --out " + d + "/r4");
   INFO(sw.out);
   REQUIRE(sw.code == 0);
-  CHECK(sw.out.find("inputs: 2 changed since cached; 4 cached jobs invalidated") !=
+  CHECK(sw.out.find("inputs: 1 changed since cached; 4 cached jobs invalidated") !=
         std::string::npos);
-  CHECK(sw.out.find("changed: " + fs::canonical(scenes[0]).string()) != std::string::npos);
+  CHECK(sw.out.find("changed: " + fs::canonical(lo).string()) != std::string::npos);
   CHECK(sw.out.find("4 computed, 0 reused") != std::string::npos);
-  CHECK(sw.out.find("stages: 0 computed") != std::string::npos);
-  Result fresh = Run("run " + d + "/c5.yaml --jobs 2 --quiet --cache " + d + "/c3 --out " + d + "/r5");
+  Result fresh = Run("run " + d + "/c5.yaml --jobs 2 --cache " + d + "/c3 --out " + d + "/r5");
+  INFO(fresh.out);
   REQUIRE(fresh.code == 0);
+  // stages: <computed> computed, <reused> reused
+  auto computed = [](const std::string& out) {
+    const size_t p = out.find("stages: ");
+    return p == std::string::npos ? -1 : std::stoi(out.substr(p + 8));
+  };
+  CHECK(computed(sw.out) > 0);
+  CHECK(computed(sw.out) < computed(fresh.out));
   for (const char* t : {"table_5_repeatability", "table_5_1_best_selection",
                         "table_5_1_all_configurations", "table_5_matching_auc"}) {
     const std::string f = std::string("/tables/") + t + ".csv";
     CHECK(ReadFile(d + "/r4" + f) == ReadFile(d + "/r5" + f));
+    CHECK(ReadFile(d + "/r4" + f) != ReadFile(d + "/r1" + f));
   }
   // A second rerun reuses everything again.
   Result again = Run("run " + d + "/c5.yaml --jobs 2 --cache " + d + "/c1 --out " + d + "/r4");
