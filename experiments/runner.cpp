@@ -14,6 +14,7 @@
 #include <iostream>
 #include <mutex>
 #include <set>
+#include <unordered_map>
 
 #include "core/util/error.h"
 #include "core/util/fs.h"
@@ -119,12 +120,12 @@ void EmitNested(YAML::Emitter& e, const ParamMap& m, const std::string& prefix) 
 }
 
 // A sweep that lists a value twice would silently run one job fewer than it says: an error.
-void RejectDuplicate(const Value::List& values, const std::string& where) {
-  const std::string last = values.back().Canonical();
-  for (size_t i = 0; i + 1 < values.size(); ++i)
-    if (values[i].Canonical() == last)
-      throw ConfigError(where + ": value " + values.back().ToString() +
-                        " is listed twice; list each value once");
+// `seen` holds the canonical text of the values before the last one.
+void RejectDuplicate(const Value::List& values, std::set<std::string>* seen,
+                     const std::string& where) {
+  if (!seen->insert(values.back().Canonical()).second)
+    throw ConfigError(where + ": value " + values.back().ToString() +
+                      " is listed twice; list each value once");
 }
 
 std::string Hex12(const std::string& h) { return h.substr(0, 12); }
@@ -444,9 +445,10 @@ Plan MakePlan(const std::string& config_path, const std::vector<std::string>& ov
               throw ConfigError(v.loc.ToString() + ": sweep '" + raw +
                                 "': expected a non-empty list of values");
             Value::List values;
+            std::set<std::string> seen;
             for (const auto& x : v.list) {
               values.push_back(ConvertValue(x, spec));
-              RejectDuplicate(values, x.loc.ToString() + ": sweep '" + raw + "'");
+              RejectDuplicate(values, &seen, x.loc.ToString() + ": sweep '" + raw + "'");
             }
             set_sweep(key, std::move(values));
           }
@@ -465,6 +467,7 @@ Plan MakePlan(const std::string& config_path, const std::vector<std::string>& ov
                         o + "'); give it once (key=a,b,c sweeps it)");
     const std::vector<std::string> parts = SplitTopLevel(o.substr(eq + 1));
     Value::List values;
+    std::set<std::string> seen;
     for (const auto& p : parts) {
       ConfigNode n;
       if (spec.type == ParamType::kString || spec.type == ParamType::kEnum) {
@@ -484,7 +487,7 @@ Plan MakePlan(const std::string& config_path, const std::vector<std::string>& ov
       };
       clear(n);
       values.push_back(ConvertValue(n, spec));
-      RejectDuplicate(values, "<command line>: override '" + o + "'");
+      RejectDuplicate(values, &seen, "<command line>: override '" + o + "'");
     }
     if (values.size() == 1) {
       plan.base[key] = values[0];
@@ -618,9 +621,30 @@ InputHashes& ProcessInputHashes(const std::string& cache_dir) {
 
 }  // namespace
 
+namespace {
+// Records verified in this process, by path, with the identity they were read with: the runner
+// reads every record twice (planning, aggregation); the second read of an unchanged file is a
+// stat, not a parse and a checksum.
+struct VerifiedRecord {
+  FileStat stat;
+  nlohmann::json record;
+};
+std::mutex verified_mu;
+std::unordered_map<std::string, VerifiedRecord> verified;
+}  // namespace
+
 bool ReadJobResult(const std::string& path, const std::string& hash, nlohmann::json* record,
                    std::string* why) {
-  if (!FileExists(path)) return false;
+  FileStat id;
+  if (!StatFile(path, &id)) return false;
+  {
+    std::lock_guard<std::mutex> lock(verified_mu);
+    auto it = verified.find(path);
+    if (it != verified.end() && it->second.stat == id && it->second.record.at("hash") == hash) {
+      *record = it->second.record;
+      return true;
+    }
+  }
   std::string reason;
   try {
     ScopedReadObserver unobserved(nullptr);
@@ -655,6 +679,10 @@ bool ReadJobResult(const std::string& path, const std::string& hash, nlohmann::j
                           " input files changed (", changed[0], ")");
           return false;
         }
+      }
+      {
+        std::lock_guard<std::mutex> lock(verified_mu);
+        verified[path] = {id, r};
       }
       *record = std::move(r);
       return true;
