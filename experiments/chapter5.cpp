@@ -600,11 +600,14 @@ json Chapter5::RunDetector(JobContext& ctx, const cloud::BenchmarkDataset& ds,
       }
     }
   }
+  // A mean over no pairs is undefined: JSON null (what aggregation reads as "no value"), never a
+  // NaN, which the runner rejects as a broken result.
+  auto mean_or_null = [](double sum, size_t n) { return n ? json(sum / n) : json(nullptr); };
   json out;
   out["kind"] = "detector";
   out["pairs"] = pairs;
   out["rabs"] = pairs ? sum_rabs / pairs : 0.0;
-  out["rrel"] = pairs_rel ? sum_rrel / pairs_rel : std::nan("");
+  out["rrel"] = mean_or_null(sum_rrel, pairs_rel);
   out["scene_keypoints_mean"] = sum_scene_kp / static_cast<double>(ds.scenes.size());
   out["visibility_radius_mr"] = ro.visibility_radius_mr;
   out["eps_mr"] = ro.eps_mr;
@@ -612,15 +615,15 @@ json Chapter5::RunDetector(JobContext& ctx, const cloud::BenchmarkDataset& ds,
   // Timing: for plots only.
   out["time_per_point_us"] = scene_points > 0 ? scene_seconds / scene_points * 1e6 : 0.0;
   out["cloud_times"] = cloud_times;
-  if (method == "det_sbp_frame") out["agreement_b_vs_a"] = agree_n ? agree_sum / agree_n : std::nan("");
+  if (method == "det_sbp_frame") out["agreement_b_vs_a"] = mean_or_null(agree_sum, agree_n);
   json rj = json::array();
   for (size_t k = 0; k < rules.size(); ++k)
     rj.push_back({{"rule", rules[k].ToString()},
                   {"rabs", pairs ? rule_rabs[k] / pairs : 0.0},
-                  {"rrel", rule_rel_n[k] ? rule_rrel[k] / rule_rel_n[k] : std::nan("")}});
+                  {"rrel", mean_or_null(rule_rrel[k], rule_rel_n[k])}});
   out["rules"] = rj;
   ctx.Log(StrCat(method, ": ", pairs, " pairs, rabs ", out["rabs"].get<double>(), ", rrel ",
-                 out["rrel"].get<double>()));
+                 pairs_rel ? sum_rrel / pairs_rel : std::nan("")));
   return out;
 }
 

@@ -3,15 +3,22 @@
 // one does not, a relative path from another working directory is another input), cache reads
 // verified (a damaged stage file, a hand-edited job record), non-finite results, failures listed
 // before aggregation, and run folders that never mix two runs.
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <utime.h>
 
 #include <catch.hpp>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/util/fs.h"
+#include "core/util/error.h"
+#include "core/util/hash.h"
+#include "core/util/parallel.h"
+#include "core/util/read_observer.h"
+#include "experiments/inputs.h"
 #include "tests/test_util.h"
 
 using namespace hribench;
@@ -43,6 +50,55 @@ std::vector<std::string> FilesUnder(const std::string& dir, const std::string& e
 }
 
 }  // namespace
+
+TEST_CASE("The hash cache: an unchanged size, mtime and inode is not rehashed; readers record") {
+  TempDir d("hribench-inputs-test");
+  const std::string f = Write(d.path + "/data/../data/frame.txt", "aaaa");
+  const std::string canon = fs::canonical(f).string();
+  exp::InputRecord first;
+  {
+    exp::InputHashes h(d.path + "/cache");
+    first = h.Fingerprint(f);
+    CHECK(first.path == canon);  // canonical absolute path, ".." resolved
+    CHECK(first.sha256 == Sha256Hex("aaaa"));
+  }
+  // Rewrite in place (same inode), same size, mtime put back: the identity is unchanged, so a new
+  // process (a new InputHashes on the same cache) takes the hash from the cache, without reading.
+  struct stat st;
+  REQUIRE(::stat(f.c_str(), &st) == 0);
+  {
+    std::FILE* out = std::fopen(f.c_str(), "r+");
+    REQUIRE(out);
+    std::fputs("bbbb", out);
+    std::fclose(out);
+  }
+  const struct timespec back[2] = {st.st_atim, st.st_mtim};  // to the nanosecond
+  REQUIRE(::utimensat(AT_FDCWD, f.c_str(), back, 0) == 0);
+  exp::InputHashes h(d.path + "/cache");
+  CHECK(h.Fingerprint(f).sha256 == Sha256Hex("aaaa"));
+  CHECK(h.Changed({first}).empty());
+  // Another mtime: rehashed.
+  struct utimbuf later = {st.st_atime + 5, st.st_mtime + 5};
+  REQUIRE(::utime(f.c_str(), &later) == 0);
+  exp::InputHashes h2(d.path + "/cache");
+  CHECK(h2.Fingerprint(f).sha256 == Sha256Hex("bbbb"));
+  CHECK(h2.Changed({first}) == std::vector<std::string>{canon});
+  // ReadFile reports to the observer of its thread, and ParallelFor carries it to its workers.
+  std::vector<std::string> more;
+  for (int i = 0; i < 6; ++i) more.push_back(Write(StrCat(d.path, "/p", i, ".txt"), StrCat(i)));
+  exp::InputRecorder rec(&h2, nullptr);
+  {
+    ScopedReadObserver observe(&rec);
+    ReadFile(f);
+    ParallelFor(more.size(), 3, [&](size_t i) { ReadFile(more[i]); });
+  }
+  ReadFile(Write(d.path + "/unseen.txt", "x"));  // no observer: not recorded
+  const auto seen = rec.Sorted();
+  REQUIRE(seen.size() == 7);
+  CHECK(seen[0].path == canon);
+  CHECK(seen[0].sha256 == Sha256Hex("bbbb"));
+  CHECK(seen[6].sha256 == Sha256Hex("5"));
+}
 
 TEST_CASE("Input files are fingerprinted by content: changed recomputes, touched does not") {
   TempDir d("hribench-inputs-test");
