@@ -276,7 +276,8 @@ CheckReport CheckAgainstGolden(const CheckOptions& options) {
   for (const auto& name : CsvStems(tables_dir))
     if (!golden_set.count(name) && !IsTimingTable(tables_dir, name))
       rep.errors.push_back(name + ": run table missing from the golden folder (" +
-                           options.golden_dir + "/" + name + ".csv); bless it with hribench "
+                           options.golden_dir + "/" + name +
+                           ".csv); bless it with hribench "
                            "golden or check the run");
   return rep;
 }

@@ -208,8 +208,8 @@ Value ConvertScalar(const ConfigNode& n, ParamType t, const ParamSpec& spec) {
       throw ConfigError(StrCat(where, "value ", n.scalar, ": expected a finite number",
                                RangeText(spec), " (inf and nan are not accepted)"));
     if ((spec.min && v < *spec.min) || (spec.max && v > *spec.max))
-      throw ConfigError(StrCat(where, "value ", n.scalar, " out of range: expected ", WithArticle(t),
-                               RangeText(spec)));
+      throw ConfigError(StrCat(where, "value ", n.scalar, " out of range: expected ",
+                               WithArticle(t), RangeText(spec)));
   };
   switch (t) {
     case ParamType::kInt: {

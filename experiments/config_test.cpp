@@ -72,8 +72,7 @@ TEST_CASE("Command-line overrides set and sweep, cartesian with the config's swe
   CHECK(set.jobs[0].params.at("params.x").as_int() == 7);
   // A value listed twice, or a key set twice, is an error (it would run fewer jobs than listed,
   // or silently drop one of the settings).
-  CHECK_THAT(PlanError(p, {"x=5,5"}),
-             Catch::Contains("override 'x=5,5': value 5 is listed twice"));
+  CHECK_THAT(PlanError(p, {"x=5,5"}), Catch::Contains("override 'x=5,5': value 5 is listed twice"));
   CHECK_THAT(PlanError(p, {"y=1,1.0"}), Catch::Contains("is listed twice"));
   CHECK_THAT(PlanError(p, {"x=3", "x=4"}),
              Catch::Contains("'params.x' is set twice ('x=3' and 'x=4')"));
@@ -99,7 +98,8 @@ TEST_CASE("Config messages: include chains, directories, articles, non-finite nu
                                   " -> " + fs::canonical(d.path + "/b.yaml").string() + " -> " +
                                   fs::canonical(d.path + "/a.yaml").string()));
   CHECK_THAT(cyc, !Catch::Contains("includes itself"));
-  CHECK_THAT(PlanError(d.path), Catch::Contains(d.path + ": is a directory; expected a YAML config"));
+  CHECK_THAT(PlanError(d.path),
+             Catch::Contains(d.path + ": is a directory; expected a YAML config"));
   const auto r = d.Write("r.yaml", "experiment: toy\nparams:\n  x: 2000000\n");
   CHECK_THAT(PlanError(r), Catch::Contains("value 2000000 out of range: expected an integer in ["));
   const auto m = d.Write("m.yaml", "experiment: toy\nparams:\n  x: {a: 1}\n");

@@ -75,8 +75,8 @@ std::string InputHashes::Hash(const std::string& canon, const FileStat& st,
   }
   if (sha.size() != 64) {
     sha = bytes ? Sha256Hex(*bytes) : Sha256Hex(ReadFileUnobserved(canon));
-    const json e = {{"path", canon},        {"size", st.size},     {"mtime_ns", st.mtime_ns},
-                    {"inode", st.inode},    {"device", st.device}, {"sha256", sha}};
+    const json e = {{"path", canon},     {"size", st.size},     {"mtime_ns", st.mtime_ns},
+                    {"inode", st.inode}, {"device", st.device}, {"sha256", sha}};
     try {
       WriteFileAtomic(entry, e.dump() + "\n", Durability::kDeferred);
     } catch (const std::exception&) {

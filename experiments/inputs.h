@@ -72,8 +72,8 @@ class InputHashes {
 
   std::string dir_;
   mutable std::mutex mu_;
-  std::unordered_map<std::string, Known> hashes_;    // canon path -> last hash and its identity
-  std::unordered_map<std::string, Known> current_;   // canon path -> state seen in this process
+  std::unordered_map<std::string, Known> hashes_;   // canon path -> last hash and its identity
+  std::unordered_map<std::string, Known> current_;  // canon path -> state seen in this process
   std::unordered_map<std::string, std::vector<std::string>> manifest_changed_;
   std::unordered_map<std::string, std::shared_ptr<const std::vector<InputRecord>>> manifests_;
   std::set<std::string> changed_;

@@ -3,6 +3,8 @@
 // one does not, a relative path from another working directory is another input), cache reads
 // verified (a damaged stage file, a hand-edited job record), non-finite results, failures listed
 // before aggregation, and run folders that never mix two runs.
+#include "experiments/inputs.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <utime.h>
@@ -13,12 +15,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "core/util/fs.h"
 #include "core/util/error.h"
+#include "core/util/fs.h"
 #include "core/util/hash.h"
 #include "core/util/parallel.h"
 #include "core/util/read_observer.h"
-#include "experiments/inputs.h"
 #include "tests/test_util.h"
 
 using namespace hribench;
@@ -103,9 +104,9 @@ TEST_CASE("The hash cache: an unchanged size, mtime and inode is not rehashed; r
 TEST_CASE("Input files are fingerprinted by content: changed recomputes, touched does not") {
   TempDir d("hribench-inputs-test");
   const std::string data = Write(d.path + "/data/offset.txt", "10");
-  const std::string cfg = Write(d.path + "/in.yaml",
-                                "experiment: toy\ndataset:\n  file: " + data +
-                                    "\nsweep:\n  x: [1, 2, 3]\noutputs:\n  plots: false\n");
+  const std::string cfg =
+      Write(d.path + "/in.yaml", "experiment: toy\ndataset:\n  file: " + data +
+                                     "\nsweep:\n  x: [1, 2, 3]\noutputs:\n  plots: false\n");
   const std::string run = "run " + cfg + " --jobs 2 --cache " + d.path + "/c --out ";
   testing::RunResult a = RunHribench(run + d.path + "/r1");
   INFO(a.out);
@@ -139,8 +140,8 @@ TEST_CASE("Input files are fingerprinted by content: changed recomputes, touched
   CHECK_THAT(c.out, Catch::Contains("changed: " + fs::canonical(data).string()));
   CHECK_THAT(c.out, Catch::Contains("3 computed, 0 reused"));
   CHECK_THAT(ReadFile(d.path + "/r3/tables/toy_results.csv"), Catch::Contains("\n1,1.000,21.000,"));
-  testing::RunResult fresh =
-      RunHribench("run " + cfg + " --jobs 1 --quiet --cache " + d.path + "/fresh --out " + d.path + "/rf");
+  testing::RunResult fresh = RunHribench("run " + cfg + " --jobs 1 --quiet --cache " + d.path +
+                                         "/fresh --out " + d.path + "/rf");
   REQUIRE(fresh.code == 0);
   CHECK(ReadFile(d.path + "/r3/tables/toy_results.csv") ==
         ReadFile(d.path + "/rf/tables/toy_results.csv"));
@@ -171,7 +172,8 @@ TEST_CASE("Cache reads are verified: a damaged stage file and an edited job reco
                                 "experiment: toy\nsweep:\n  x: [1, 2, 3]\n"
                                 "outputs:\n  plots: false\n  report: false\n");
   const std::string cache = d.path + "/c";
-  testing::RunResult a = RunHribench("run " + cfg + " --quiet --cache " + cache + " --out " + d.path + "/r1");
+  testing::RunResult a =
+      RunHribench("run " + cfg + " --quiet --cache " + cache + " --out " + d.path + "/r1");
   REQUIRE(a.code == 0);
   const std::string table = ReadFile(d.path + "/r1/tables/toy_results.csv");
   // Same size, other bytes: only the content hash can tell.
@@ -200,7 +202,8 @@ TEST_CASE("Cache reads are verified: a damaged stage file and an edited job reco
     edited = true;
   }
   REQUIRE(edited);
-  testing::RunResult c = RunHribench("run " + cfg + " --cache " + cache + " --out " + d.path + "/r3");
+  testing::RunResult c =
+      RunHribench("run " + cfg + " --cache " + cache + " --out " + d.path + "/r3");
   INFO(c.out);
   REQUIRE(c.code == 0);
   CHECK_THAT(c.out, Catch::Contains("job record fails its checksum"));
@@ -221,7 +224,8 @@ TEST_CASE("A non-finite result fails its job with the field; the other jobs' tab
     CHECK(r.code == 1);
     CHECK_THAT(r.out, Catch::Contains("result field 'value' is inf, not a finite number"));
     CHECK_THAT(r.out, Catch::Contains("x=1000000"));
-    const std::string csv = ReadFile(d.path + "/r" + std::to_string(attempt) + "/tables/toy_results.csv");
+    const std::string csv =
+        ReadFile(d.path + "/r" + std::to_string(attempt) + "/tables/toy_results.csv");
     CHECK_THAT(csv, Catch::Contains(",ok\n") && Catch::Contains("\n1000000,"));
     CHECK_THAT(csv, Catch::Contains(",missing"));
     CHECK(FilesUnder(cache + "/jobs", ".json").size() == 1);
@@ -230,7 +234,8 @@ TEST_CASE("A non-finite result fails its job with the field; the other jobs' tab
   for (const char* v : {"y=inf", "y=.nan", "y=-.inf"}) {
     testing::RunResult r = RunHribench("run " + cfg + " " + v + " --dry-run");
     CHECK(r.code == 2);
-    CHECK_THAT(r.out, Catch::Contains("'params.y': value") && Catch::Contains("expected a finite number"));
+    CHECK_THAT(r.out,
+               Catch::Contains("'params.y': value") && Catch::Contains("expected a finite number"));
   }
 }
 
@@ -247,8 +252,9 @@ TEST_CASE("Failures are listed first, once per shared cause, also under --quiet"
 
   // One cause shared by every job (a dataset file that does not exist): printed once, counted.
   const std::string missing = d.path + "/nothere.txt";
-  testing::RunResult s = RunHribench("run " + cfg + " fail_on=-1 dataset.file=" + missing +
-                                     " x=1,2,3,4,5 --cache " + d.path + "/c --out " + d.path + "/rs");
+  testing::RunResult s =
+      RunHribench("run " + cfg + " fail_on=-1 dataset.file=" + missing + " x=1,2,3,4,5 --cache " +
+                  d.path + "/c --out " + d.path + "/rs");
   INFO(s.out);
   CHECK(s.code == 1);
   CHECK_THAT(s.out, Catch::Contains("failed: 5 jobs: " + missing + ": cannot open file"));
@@ -271,14 +277,15 @@ TEST_CASE("Failures are listed first, once per shared cause, also under --quiet"
 
 TEST_CASE("--out never mixes two runs in one folder") {
   TempDir d("hribench-inputs-test");
-  const std::string cfg = Write(d.path + "/o.yaml",
-                                "experiment: toy\nsweep:\n  x: [1, 2]\noutputs:\n  plots: false\n");
+  const std::string cfg =
+      Write(d.path + "/o.yaml", "experiment: toy\nsweep:\n  x: [1, 2]\noutputs:\n  plots: false\n");
   const std::string run = "run " + cfg + " --quiet --cache " + d.path + "/c --out ";
   REQUIRE(RunHribench(run + d.path + "/r").code == 0);
   CHECK(RunHribench(run + d.path + "/r").code == 0);  // the same config again: a resume
   testing::RunResult other = RunHribench(run + d.path + "/r y=3");
   CHECK(other.code == 2);
-  CHECK_THAT(other.out, Catch::Contains("--out " + d.path + "/r: folder holds a run of another config"));
+  CHECK_THAT(other.out,
+             Catch::Contains("--out " + d.path + "/r: folder holds a run of another config"));
   Write(d.path + "/misc/notes.txt", "mine");
   testing::RunResult misc = RunHribench(run + d.path + "/misc");
   CHECK(misc.code == 2);

@@ -292,8 +292,8 @@ class LocalJobContext : public JobContext {
       if (m.at("key").get<std::string>() != key) {
         why = meta + ": sidecar names another key";
       } else if (m.at("size").get<size_t>() != data.size()) {
-        why = StrCat(bin, ": ", data.size(), " bytes, its sidecar says ",
-                     m.at("size").get<size_t>());
+        why =
+            StrCat(bin, ": ", data.size(), " bytes, its sidecar says ", m.at("size").get<size_t>());
       } else if (Sha256Hex(data) != m.at("content_hash").get<std::string>()) {
         why = bin + ": content does not match the sidecar's content_hash (damaged or edited)";
       } else {
@@ -301,8 +301,8 @@ class LocalJobContext : public JobContext {
         if (m.contains("files")) files = InputsFromJson(m.at("files"));
         const std::vector<std::string> changed = inputs_->hashes()->Changed(files);
         if (!changed.empty()) {
-          Log(StrCat("stage ", name, " ", Hex12(key), ": ", changed.size(),
-                     " input(s) changed (", changed[0], "); recomputing"));
+          Log(StrCat("stage ", name, " ", Hex12(key), ": ", changed.size(), " input(s) changed (",
+                     changed[0], "); recomputing"));
           std::lock_guard<std::mutex> lock(stages_->mu);
           stages_->invalidated.insert(StrCat(name, " ", Hex12(key)));
           return false;
@@ -671,8 +671,8 @@ bool ReadJobResult(const std::string& path, const std::string& hash, nlohmann::j
         // JobResultPath: <cache>/jobs/<experiment>/<hh>/<hash>.json
         const std::string cache_dir =
             fs::path(path).parent_path().parent_path().parent_path().parent_path().string();
-        const auto changed =
-            ProcessInputHashes(cache_dir).ManifestChanged(r.at("inputs").at("sha256").get<std::string>());
+        const auto changed = ProcessInputHashes(cache_dir).ManifestChanged(
+            r.at("inputs").at("sha256").get<std::string>());
         if (!changed.empty()) {
           if (why)
             *why = StrCat(changed.size(), " of its ", r.at("inputs").at("count").get<size_t>(),
@@ -829,7 +829,8 @@ std::string MakeRunDir(const std::string& config_name, const std::string& out_di
                                  "config.resolved.yaml); give an empty or new folder"));
       if (ReadFile(prev) != resolved_yaml)
         throw ConfigError(StrCat("--out ", out_dir, ": folder holds a run of another config (",
-                                 prev, " differs from this run's); give an empty or new folder, "
+                                 prev,
+                                 " differs from this run's); give an empty or new folder, "
                                  "or remove it"));
     }
     MakeDirs(out_dir);
@@ -1174,8 +1175,8 @@ int RunLocal(const RunOptions& options) {
         std::fprintf(stderr, "  %s\n", stale[k].get<std::string>().c_str());
     }
     if (!failed.empty())
-      std::fprintf(stderr, "%zu failed jobs are listed above and in %s/failed.txt\n",
-                   failed.size(), run_dir.c_str());
+      std::fprintf(stderr, "%zu failed jobs are listed above and in %s/failed.txt\n", failed.size(),
+                   run_dir.c_str());
     std::fprintf(stderr, "results: %s\n", run_dir.c_str());
   }
   return failed.empty() && skipped == 0 ? 0 : 1;

@@ -82,7 +82,7 @@ struct JobRunInfo {
   double seconds = 0.0;
   std::string error;
   int stages_computed = 0, stages_reused = 0;
-  size_t inputs = 0;  // files the job read (recorded in its result record)
+  size_t inputs = 0;           // files the job read (recorded in its result record)
   nlohmann::json stage_times;  // [{name, key, seconds, reused}]
 };
 JobRunInfo ExecuteJob(const Experiment& experiment, const Job& job, const std::string& cache_dir,

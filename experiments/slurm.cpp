@@ -624,8 +624,10 @@ int RunSlurmAggregate(const std::string& manifest_path) {
   try {
     agg = AggregateRun(plan, m.cache, m.run_dir, prov, failed);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: aggregation failed: %s (with %zu failed jobs, listed above and in %s/failed.txt)\n",
-                 e.what(), failed.size(), m.run_dir.c_str());
+    std::fprintf(
+        stderr,
+        "error: aggregation failed: %s (with %zu failed jobs, listed above and in %s/failed.txt)\n",
+        e.what(), failed.size(), m.run_dir.c_str());
     return 1;
   }
   prov["jobs"] = {{"total", plan.jobs.size()},
@@ -763,7 +765,8 @@ int RunSlurm(const RunOptions& run, const SlurmOptions& slurm) {
   // Ask the cluster before writing anything: no half-made submission when Slurm is unreachable.
   const long max_array =
       tasks.empty() ? 0 : ParseMaxArraySize(SlurmCommand({"scontrol", "show", "config"}));
-  const std::string run_dir = Absolute(MakeRunDir(plan.config_name, run.out_dir, plan.resolved_yaml));
+  const std::string run_dir =
+      Absolute(MakeRunDir(plan.config_name, run.out_dir, plan.resolved_yaml));
   const std::string slurm_dir = SlurmDir(run_dir);
   const std::string sub_path = slurm_dir + "/submitted.json";
   if (FileExists(sub_path)) {  // resubmission into the same folder: the previous must be over

@@ -31,7 +31,12 @@ class ToyExperiment : public Experiment {
   std::vector<ParamSpec> params() const override {
     return {
         {"dataset.name", ParamType::kString, Value("none"), {}, {}, {}, "label only"},
-        {"dataset.file", ParamType::kString, Value(""), {}, {}, {},
+        {"dataset.file",
+         ParamType::kString,
+         Value(""),
+         {},
+         {},
+         {},
          "optional text file holding a number added to value (tests input fingerprints)",
          /*is_path=*/true},
         {"params.x", ParamType::kInt, Value(1), -1000000, 1000000, {}, "the number squared"},

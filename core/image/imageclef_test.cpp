@@ -120,7 +120,8 @@ TEST_CASE("image codecs round trip: PNG exact, JPEG close, 16-bit depth exact") 
   REQUIRE(EncodeJpeg(im, 90) == EncodeJpeg(im, 90));
 }
 
-TEST_CASE("images are decoded strictly: truncated, corrupt and empty files are errors naming them") {
+TEST_CASE(
+    "images are decoded strictly: truncated, corrupt and empty files are errors naming them") {
   const std::string dir = TempDir("strict");
   const ImageU8 im = Gradient(64, 48);
   const std::string jpg = EncodeJpeg(im, 90);
@@ -140,13 +141,17 @@ TEST_CASE("images are decoded strictly: truncated, corrupt and empty files are e
   // data: premature end of data segment") and fills the rest with grey; an error here.
   std::string bad = jpg;
   bad.insert(bad.size() / 2, "\xFF\xD3");
-  REQUIRE_THROWS_WITH(ReadRgb(write("bad.jpg", bad)), Catch::Contains("bad.jpg: corrupt or truncated JPEG"));
+  REQUIRE_THROWS_WITH(ReadRgb(write("bad.jpg", bad)),
+                      Catch::Contains("bad.jpg: corrupt or truncated JPEG"));
   std::string badpng = png;
   badpng[badpng.size() / 2] = static_cast<char>(badpng[badpng.size() / 2] ^ 0x55);
-  REQUIRE_THROWS_WITH(ReadRgb(write("bad.png", badpng)), Catch::Contains("bad.png: corrupt PNG (CRC mismatch in chunk IDAT"));
-  REQUIRE_THROWS_WITH(ReadRgb(write("empty.jpg", "")),
-                      Catch::Equals(dir + "/empty.jpg: empty file (0 bytes); expected a JPEG or PNG image"));
-  REQUIRE_THROWS_WITH(ReadRgb(write("text.jpg", "hello")), Catch::Contains("text.jpg: not a JPEG or PNG image"));
+  REQUIRE_THROWS_WITH(ReadRgb(write("bad.png", badpng)),
+                      Catch::Contains("bad.png: corrupt PNG (CRC mismatch in chunk IDAT"));
+  REQUIRE_THROWS_WITH(
+      ReadRgb(write("empty.jpg", "")),
+      Catch::Equals(dir + "/empty.jpg: empty file (0 bytes); expected a JPEG or PNG image"));
+  REQUIRE_THROWS_WITH(ReadRgb(write("text.jpg", "hello")),
+                      Catch::Contains("text.jpg: not a JPEG or PNG image"));
   // Intact files still decode, to the same pixels as before.
   REQUIRE(ReadRgb(write("ok.png", png)).data == im.data);
   REQUIRE(ReadRgb(write("ok.jpg", jpg)).width == 64);

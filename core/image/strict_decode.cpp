@@ -69,15 +69,15 @@ void ValidatePng(std::string_view bytes, const std::string& path) {
     const uint32_t len = Be32(p + pos);
     const std::string type(reinterpret_cast<const char*>(p + pos + 4), 4);
     if (len > n || pos + 12 + len > n)
-      throw Error(StrCat(path, ": truncated PNG (chunk ", type, " at byte ", pos, " needs ",
-                         len, " bytes, the file ends at byte ", n, ")"));
+      throw Error(StrCat(path, ": truncated PNG (chunk ", type, " at byte ", pos, " needs ", len,
+                         " bytes, the file ends at byte ", n, ")"));
     if (first && type != "IHDR")
       throw Error(StrCat(path, ": corrupt PNG (first chunk is '", type, "', expected IHDR)"));
     first = false;
     const uLong crc = crc32(crc32(0L, Z_NULL, 0), p + pos + 4, 4 + len);
     if (crc != Be32(p + pos + 8 + len))
-      throw Error(StrCat(path, ": corrupt PNG (CRC mismatch in chunk ", type, " at byte ", pos,
-                         ")"));
+      throw Error(
+          StrCat(path, ": corrupt PNG (CRC mismatch in chunk ", type, " at byte ", pos, ")"));
     pos += 12 + len;
     if (type == "IEND") return;
   }
@@ -87,14 +87,15 @@ void ValidatePng(std::string_view bytes, const std::string& path) {
 
 void ValidateEncodedImage(std::string_view bytes, const std::string& path) {
   static const char kPng[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
-  if (bytes.empty()) throw Error(StrCat(path, ": empty file (0 bytes); expected a JPEG or PNG image"));
+  if (bytes.empty())
+    throw Error(StrCat(path, ": empty file (0 bytes); expected a JPEG or PNG image"));
   if (bytes.size() >= 8 && bytes.compare(0, 8, std::string_view(kPng, 8)) == 0)
     return ValidatePng(bytes, path);
   if (bytes.size() >= 3 && static_cast<unsigned char>(bytes[0]) == 0xFF &&
       static_cast<unsigned char>(bytes[1]) == 0xD8 && static_cast<unsigned char>(bytes[2]) == 0xFF)
     return ValidateJpeg(bytes, path);
-  throw Error(StrCat(path, ": not a JPEG or PNG image (unknown signature, ", bytes.size(),
-                     " bytes)"));
+  throw Error(
+      StrCat(path, ": not a JPEG or PNG image (unknown signature, ", bytes.size(), " bytes)"));
 }
 
 }  // namespace hribench::image
