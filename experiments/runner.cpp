@@ -651,9 +651,10 @@ bool ReadJobResult(const std::string& path, const std::string& hash, nlohmann::j
     nlohmann::json r = nlohmann::json::parse(ReadFile(path));
     if (r.at("hash").get<std::string>() != hash || !r.contains("result")) {
       reason = path + ": job record of another job";
-    } else if (!r.contains("checksum") ||
-               r.at("checksum").get<std::string>() != RecordChecksum(r)) {
-      reason = path + ": job record fails its checksum (edited, damaged or from an older hribench)";
+    } else if (!r.contains("checksum")) {
+      reason = path + ": job record without a checksum (written by an older hribench)";
+    } else if (r.at("checksum").get<std::string>() != RecordChecksum(r)) {
+      reason = path + ": job record fails its checksum (edited or damaged)";
       LOG_WARN("cache: ", reason, "; the job is recomputed");
     } else {
       // A relative dataset.root run from another working directory names other files.
