@@ -209,7 +209,7 @@ class FramePipeline {
 
   FrameFeatures Run(const FrameRef& f, const std::string& kind, bool want_grey) {
     FrameFeatures out;
-    const std::string file_hash = Sha256File(f.cloud_path);
+    const std::string file_hash = ctx_.InputHash(f.cloud_path);
     std::unique_ptr<PointCloud> cloud;
     double load_ms = 0;
     auto get_cloud = [&]() -> const PointCloud& {
@@ -480,7 +480,7 @@ class Chapter3SpExperiment : public Experiment {
     using L = std::vector<Value>;
     return {
         {"dataset.root", ParamType::kString, Value("data/imageclef2013-synth"), {}, {}, {},
-         "ImageCLEF 2013 layout root (synthetic or real)"},
+         "ImageCLEF 2013 layout root (synthetic or real)", /*is_path=*/true},
         {"dataset.training", ParamType::kStringList, Value(L{"training1", "training2"}), {}, {}, {},
          "training sequences"},
         {"dataset.tests", ParamType::kStringList, Value(L{"test"}), {}, {}, {}, "test sequences"},
