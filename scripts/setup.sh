@@ -13,6 +13,7 @@ PACKAGES=(
   libcgal-demo
   nlohmann-json3-dev zlib1g-dev libpng-dev
   clang libclang-rt-14-dev ccache
+  sctk libpocketsphinx-dev pocketsphinx-en-us espeak-ng flite
 )
 if [[ "${1:-}" == "--slurm" ]]; then
   PACKAGES+=(slurmctld slurmd slurm-client munge)
