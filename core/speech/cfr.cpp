@@ -51,7 +51,8 @@ class CfrReader {
   std::string Word(const char* what) {
     Space();
     const size_t b = pos_;
-    while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
+    while (pos_ < s_.size() &&
+           (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
       ++pos_;
     if (b == pos_) Fail(what);
     return s_.substr(b, pos_ - b);

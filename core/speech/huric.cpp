@@ -35,8 +35,8 @@ int IntAttr(const XmlElement& e, const char* key, const std::string& source) {
     used = 0;
   }
   if (used != v.size() || v.empty())
-    throw Error(StrCat(source, ":", e.line, ": <", e.name, "> ", key, "=\"", v,
-                       "\": expected an integer"));
+    throw Error(
+        StrCat(source, ":", e.line, ": <", e.name, "> ", key, "=\"", v, "\": expected an integer"));
   return out;
 }
 
@@ -101,7 +101,8 @@ HuricCommand ParseHuric(const std::string& xml, const std::string& source,
     for (const XmlElement* f : frames->Children("frame")) {
       HuricFrame fr;
       fr.name = RequireAttr(*f, "name", source);
-      if (const XmlElement* lu = f->Child("lexicalUnit")) fr.lexical_unit = TokenIds(*lu, source, n);
+      if (const XmlElement* lu = f->Child("lexicalUnit"))
+        fr.lexical_unit = TokenIds(*lu, source, n);
       if (fr.lexical_unit.empty())
         throw Error(StrCat(source, ":", f->line, ": <frame name=\"", fr.name,
                            "\">: expected a <lexicalUnit> with at least one <token>"));

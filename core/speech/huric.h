@@ -18,7 +18,7 @@ struct HuricToken {
   int id = 0;           // 1-based, as in the file
   std::string surface;  // as written in the file
   std::string lemma;
-  std::string pos;      // Penn Treebank tag
+  std::string pos;  // Penn Treebank tag
 };
 
 struct HuricFrameElement {

@@ -99,7 +99,7 @@ TEST_CASE("huric: bad files name the file, line and field") {
 
 TEST_CASE("huric: the vendored corpus reads whole, with the subset sizes of HuRIC 2.1") {
   const std::vector<std::pair<std::string, size_t>> sizes = {
-      {"Robocup", 167}, {"S4R", 87}, {"Simpleset", 41}, {"Rockin1", 116},
+      {"Robocup", 167}, {"S4R", 87},      {"Simpleset", 41}, {"Rockin1", 116},
       {"Rockin2", 120}, {"Release1", 83}, {"Release2", 42}};
   size_t total = 0;
   int repaired = 0;

@@ -32,8 +32,8 @@ std::string NluScores::Summary() const {
   os.setf(std::ios::fixed);
   os.precision(1);
   os << "AcC P " << action.Precision() << " R " << action.Recall() << " F " << AcC() << "; AgC "
-     << AgC() << " over " << arg_classes.size() << " argument classes (micro F "
-     << args_micro.F1() << ")";
+     << AgC() << " over " << arg_classes.size() << " argument classes (micro F " << args_micro.F1()
+     << ")";
   return os.str();
 }
 

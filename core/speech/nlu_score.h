@@ -38,9 +38,9 @@ struct Prf {
 };
 
 struct NluScores {
-  Prf action;                                          // AcC
+  Prf action;                                                      // AcC
   std::map<std::pair<std::string, std::string>, Prf> arg_classes;  // (action, role) -> counts
-  Prf args_micro;                                      // all arguments pooled
+  Prf args_micro;                                                  // all arguments pooled
   double AcC() const { return action.F1(); }
   double AgC() const;  // mean per-class F1 (percent), 0 with no classes
   std::string Summary() const;

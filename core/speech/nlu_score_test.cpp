@@ -27,12 +27,12 @@ TEST_CASE("AcC: frames matched one-to-one by action, precision over system, reca
 }
 
 TEST_CASE("AgC: mean of per-(action, role) F1; exact span versus head only") {
-  const Cfr gold = P(
-      "BRINGING(theme:\"the red mug\"@mug, goal:\"to the kitchen\"@kitchen, "
-      "beneficiary:\"me\")");
-  const Cfr sys = P(
-      "BRINGING(theme:\"the mug\"@mug, goal:\"to the kitchen\"@kitchen, source:\"from the "
-      "table\"@table)");
+  const Cfr gold =
+      P("BRINGING(theme:\"the red mug\"@mug, goal:\"to the kitchen\"@kitchen, "
+        "beneficiary:\"me\")");
+  const Cfr sys =
+      P("BRINGING(theme:\"the mug\"@mug, goal:\"to the kitchen\"@kitchen, source:\"from the "
+        "table\"@table)");
   NluScorer exact(ArgMatch::kExact), head(ArgMatch::kHead);
   exact.Add(gold, sys);
   head.Add(gold, sys);
@@ -57,8 +57,7 @@ TEST_CASE("AgC: arguments of an unmatched frame never count, gold arguments matc
   CHECK(s.scores().AgC() == Approx(0.0));
   NluScorer t;
   // Two identical system arguments against one gold: one is correct, P = 50, R = 100.
-  t.Add(P("MOTION(goal:\"to the door\")"),
-        P("MOTION(goal:\"to the door\", goal:\"to the door\")"));
+  t.Add(P("MOTION(goal:\"to the door\")"), P("MOTION(goal:\"to the door\", goal:\"to the door\")"));
   const Prf& g = t.scores().arg_classes.at({"MOTION", "goal"});
   CHECK(g.tp == 1);
   CHECK(g.Precision() == Approx(50.0));

@@ -33,8 +33,8 @@ class WerCounter {
   const WordAlignment& totals() const { return total_; }
   int utterances() const { return utterances_; }
   int sentence_errors() const { return sentence_errors_; }
-  double Wer() const;  // percent; 0 with no reference words
-  double Ser() const;  // percent; 0 with no utterances
+  double Wer() const;           // percent; 0 with no reference words
+  double Ser() const;           // percent; 0 with no utterances
   std::string Summary() const;  // "WER 12.3% (S=.. D=.. I=.. N=..), SER 40.0% (n utterances)"
 
  private:

@@ -49,8 +49,8 @@ TEST_CASE("wer: hand-made alignments") {
 // C/S/D/I per utterance.
 TEST_CASE("wer: same counts as NIST sclite") {
   REQUIRE(::access(kSclite, X_OK) == 0);  // installed by scripts/setup.sh (package sctk)
-  const std::vector<std::string> vocab = {"go", "to", "the", "kitchen", "bring", "me", "a",
-                                          "mug", "red", "table", "on", "find", "it"};
+  const std::vector<std::string> vocab = {"go",  "to",  "the",   "kitchen", "bring", "me", "a",
+                                          "mug", "red", "table", "on",      "find",  "it"};
   std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> pairs = {
       {W("a b c d"), W("a x c")},
       {W("bring me the red mug"), W("bring the mug to me")},
@@ -64,8 +64,10 @@ TEST_CASE("wer: same counts as NIST sclite") {
     for (int i = 0; i < n; ++i) r.push_back(vocab[rng.UniformInt(vocab.size())]);
     for (const auto& w : r) {  // a noisy copy: keep, substitute, delete, insert
       const double u = rng.Uniform();
-      if (u < 0.6) h.push_back(w);
-      else if (u < 0.75) h.push_back(vocab[rng.UniformInt(vocab.size())]);
+      if (u < 0.6)
+        h.push_back(w);
+      else if (u < 0.75)
+        h.push_back(vocab[rng.UniformInt(vocab.size())]);
       else if (u < 0.9) {
       } else {
         h.push_back(vocab[rng.UniformInt(vocab.size())]);
@@ -75,8 +77,8 @@ TEST_CASE("wer: same counts as NIST sclite") {
     if (h.empty()) h.push_back("mug");
     pairs.push_back({r, h});
   }
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("hribench_wer_test_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("hribench_wer_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream ref(dir / "ref.trn"), hyp(dir / "hyp.trn");
   auto join = [](const std::vector<std::string>& w) {
@@ -91,9 +93,9 @@ TEST_CASE("wer: same counts as NIST sclite") {
   ref.close();
   hyp.close();
   const std::string out = (dir / "sclite.pra").string();
-  const std::string cmd = std::string(kSclite) + " -r " + (dir / "ref.trn").string() +
-                          " trn -h " + (dir / "hyp.trn").string() +
-                          " trn -i spu_id -o pra stdout > " + out + " 2>&1";
+  const std::string cmd = std::string(kSclite) + " -r " + (dir / "ref.trn").string() + " trn -h " +
+                          (dir / "hyp.trn").string() + " trn -i spu_id -o pra stdout > " + out +
+                          " 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   std::istringstream pra(ReadFile(out));
   std::string line;

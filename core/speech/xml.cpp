@@ -37,7 +37,8 @@ const XmlElement* XmlElement::Path(const std::string& path) const {
 
 namespace {
 
-constexpr int kMaxDepth = 256;  // deeper nesting is rejected (a hostile file must not blow the stack)
+constexpr int kMaxDepth =
+    256;  // deeper nesting is rejected (a hostile file must not blow the stack)
 
 class Parser {
  public:
@@ -66,8 +67,8 @@ class Parser {
     return line;
   }
   void SkipSpace() {
-    while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\n' ||
-                                s_[pos_] == '\r'))
+    while (pos_ < s_.size() &&
+           (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\n' || s_[pos_] == '\r'))
       ++pos_;
   }
   void SkipPast(const char* end, const char* what) {
@@ -79,10 +80,14 @@ class Parser {
   void SkipMisc() {
     for (;;) {
       SkipSpace();
-      if (StartsWith("<?")) SkipPast("?>", "processing instruction");
-      else if (StartsWith("<!--")) SkipPast("-->", "comment");
-      else if (StartsWith("<!DOCTYPE")) SkipPast(">", "DOCTYPE");
-      else return;
+      if (StartsWith("<?"))
+        SkipPast("?>", "processing instruction");
+      else if (StartsWith("<!--"))
+        SkipPast("-->", "comment");
+      else if (StartsWith("<!DOCTYPE"))
+        SkipPast(">", "DOCTYPE");
+      else
+        return;
     }
   }
   static bool NameChar(char c) {
@@ -124,11 +129,16 @@ class Parser {
       const size_t semi = s_.find(';', pos_);
       if (semi == std::string::npos || semi - pos_ > 12) Fail("unterminated entity reference");
       const std::string ent = s_.substr(pos_ + 1, semi - pos_ - 1);
-      if (ent == "amp") out += '&';
-      else if (ent == "lt") out += '<';
-      else if (ent == "gt") out += '>';
-      else if (ent == "quot") out += '"';
-      else if (ent == "apos") out += '\'';
+      if (ent == "amp")
+        out += '&';
+      else if (ent == "lt")
+        out += '<';
+      else if (ent == "gt")
+        out += '>';
+      else if (ent == "quot")
+        out += '"';
+      else if (ent == "apos")
+        out += '\'';
       else if (ent.size() > 1 && ent[0] == '#') {
         const bool hex = ent[1] == 'x' || ent[1] == 'X';
         const std::string digits = ent.substr(hex ? 2 : 1);
@@ -136,7 +146,8 @@ class Parser {
                                                            : "0123456789") != std::string::npos)
           Fail(StrCat("bad character reference '&", ent, ";'"));
         const unsigned long cp = std::stoul(digits, nullptr, hex ? 16 : 10);
-        if (cp == 0 || cp > 0x10FFFF) Fail(StrCat("character reference out of range '&", ent, ";'"));
+        if (cp == 0 || cp > 0x10FFFF)
+          Fail(StrCat("character reference out of range '&", ent, ";'"));
         AppendUtf8(out, cp);
       } else {
         Fail(StrCat("unknown entity '&", ent, ";'"));

@@ -1,7 +1,7 @@
 // A small XML reader for corpus files (HuRIC .hrc): elements, attributes, character data, the five
 // predefined entities and numeric character references, comments, processing instructions and
-// CDATA. No DTDs, namespaces are kept as part of names. Enough for well-formed data files; malformed
-// input is an error naming the source, the line and what was expected.
+// CDATA. No DTDs, namespaces are kept as part of names. Enough for well-formed data files;
+// malformed input is an error naming the source, the line and what was expected.
 #pragma once
 
 #include <memory>
