@@ -1,6 +1,7 @@
 # hribench: thin wrapper over scripts, cmake and ctest (STYLE 7). Every target works on a fresh
 # Debian 12 machine on its own: it installs what it needs (apt) and builds.
 #   make reproduce [PROFILE=small|default|full]   every implemented chapter on the embedded data
+#   make reproduce-chapter6                        Chapter 6 only (HuRIC, vendored)
 #   make test                                      unit + end-to-end tests (ctest)
 #   make check                                     small profile vs results/golden/
 #   make bench                                     benchmark programs (same-run ratios)
@@ -12,7 +13,8 @@ HRIBENCH := $(BUILD)/hribench
 # Config/dataset file suffix per profile: default has none.
 SUFFIX := $(if $(filter default,$(PROFILE)),,-$(PROFILE))
 
-.PHONY: all setup build test reproduce reproduce-chapter3 reproduce-chapter5 check bench golden \
+.PHONY: all setup build test reproduce reproduce-chapter3 reproduce-chapter5 reproduce-chapter6 check \
+        bench golden \
         data-chapter3 data-chapter5 fuzz clean format
 
 all: build
@@ -57,7 +59,11 @@ reproduce-chapter3: data-chapter3
 	$(call run_chapter,chapter3)
 	$(call run_chapter,chapter3-3dsp)
 
-reproduce: reproduce-chapter3 reproduce-chapter5
+# Chapter 6 reads the vendored HuRIC corpus (third_party/huric/): no data step.
+reproduce-chapter6: build
+	$(call run_chapter,chapter6)
+
+reproduce: reproduce-chapter3 reproduce-chapter5 reproduce-chapter6
 
 # check: every golden folder results/golden/<config>/ is compared with a fresh small-profile run.
 check:

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include "core/speech/xml.h"
 #include "core/util/error.h"
@@ -221,6 +222,47 @@ Cfr GoldCfr(const HuricCommand& c) {
   Cfr out;
   for (auto& [pos, f] : frames) out.push_back(std::move(f));
   return out;
+}
+
+const std::vector<ThesisCorpus>& ThesisCorpora() {
+  static const std::vector<ThesisCorpus> c = {{"RC", "Robocup"}, {"GG", "Simpleset"},
+                                              {"S4R", "S4R"}};
+  return c;
+}
+
+const ThesisCorpus& FindThesisCorpus(const std::string& name) {
+  for (const auto& c : ThesisCorpora())
+    if (c.name == name) return c;
+  throw Error("corpus '" + name + "': expected one of RC, GG, S4R");
+}
+
+const std::vector<std::string>& HuricSubsets() {
+  static const std::vector<std::string> s = {"Robocup", "S4R",      "Simpleset", "Rockin1",
+                                             "Rockin2", "Release1", "Release2"};
+  return s;
+}
+
+CorpusStats ComputeCorpusStats(const std::vector<HuricCommand>& commands) {
+  CorpusStats s;
+  std::set<std::string> sentences, words;
+  for (const auto& c : commands) {
+    ++s.commands;
+    s.repaired_heads += c.repaired_heads;
+    const Cfr gold = GoldCfr(c);
+    if (gold.empty()) continue;
+    ++s.used;
+    std::string joined;
+    for (const auto& w : c.Words()) {
+      joined += w + " ";
+      words.insert(w);
+    }
+    sentences.insert(joined);
+    s.frames += static_cast<int>(gold.size());
+    for (const auto& f : gold) s.arguments += static_cast<int>(f.args.size());
+  }
+  s.distinct_transcriptions = static_cast<int>(sentences.size());
+  s.vocabulary = static_cast<int>(words.size());
+  return s;
 }
 
 }  // namespace hribench::speech

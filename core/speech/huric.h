@@ -77,4 +77,32 @@ const std::vector<std::string>& ThesisRoles(const std::string& action);
 // joined by single spaces, head = the semantic head's token (last token of the span if absent).
 Cfr GoldCfr(const HuricCommand& c);
 
+// The thesis's three HuRIC v1.2 corpora (Table 6.1) and the HuRIC 2.1 subsets standing in for
+// them: RC (RoboCup) <- Robocup, GG (GrammarGenerated) <- Simpleset, S4R (S4R Experiment) <- S4R.
+// Robocup and S4R keep their v1.2 names. Simpleset is 2.1's set of short, regular, single-clause
+// commands, which is what v1.2's grammar-generated sentences were; it is the closest of the
+// remaining subsets (Rockin1/2 are RoCKIn competition recordings, Release1/2 later additions).
+struct ThesisCorpus {
+  std::string name;    // RC, GG, S4R
+  std::string subset;  // HuRIC 2.1 folder
+};
+const std::vector<ThesisCorpus>& ThesisCorpora();
+// "RC" -> its corpus; throws hribench::Error listing the valid names otherwise.
+const ThesisCorpus& FindThesisCorpus(const std::string& name);
+// Every English subset of HuRIC 2.1.
+const std::vector<std::string>& HuricSubsets();
+
+// Table 6.1's statistics of a subset. "Used" = commands with at least one FBM3 frame (the thesis
+// kept the audio files "limited to the possible actions/frames" of 6.1).
+struct CorpusStats {
+  int commands = 0;                 // .hrc files
+  int used = 0;                     // with a non-empty GoldCfr
+  int distinct_transcriptions = 0;  // different sentences among the used (lower-cased words)
+  int frames = 0;                   // FBM3 frames of the used
+  int arguments = 0;                // FBM3 arguments of the used
+  int vocabulary = 0;               // different words among the used
+  int repaired_heads = 0;           // HuricCommand::repaired_heads summed
+};
+CorpusStats ComputeCorpusStats(const std::vector<HuricCommand>& commands);
+
 }  // namespace hribench::speech

@@ -133,3 +133,19 @@ TEST_CASE("cfr: format and parse round trip, errors") {
   CHECK_THROWS_WITH(ParseCfr("MOTION(goal \"x\")", "case7"),
                     Catch::Contains("case7") && Catch::Contains("':'"));
 }
+
+TEST_CASE("huric: Table 6.1 statistics of the subsets standing in for RC, GG, S4R") {
+  // Counted by hand from the files (python, xml.etree) when the mapping was chosen.
+  const auto rc = ComputeCorpusStats(ReadHuricSubset(kRoot, FindThesisCorpus("RC").subset));
+  CHECK(rc.commands == 167);
+  CHECK(rc.used == 107);
+  CHECK(rc.distinct_transcriptions == 107);
+  const auto gg = ComputeCorpusStats(ReadHuricSubset(kRoot, FindThesisCorpus("GG").subset));
+  CHECK(gg.commands == 41);
+  CHECK(gg.used == 28);
+  const auto s4r = ComputeCorpusStats(ReadHuricSubset(kRoot, FindThesisCorpus("S4R").subset));
+  CHECK(s4r.commands == 87);
+  CHECK(s4r.used == 75);
+  CHECK(s4r.frames >= s4r.used);
+  CHECK_THROWS_WITH(FindThesisCorpus("XX"), Catch::Contains("RC, GG, S4R"));
+}
