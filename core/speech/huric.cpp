@@ -225,8 +225,8 @@ Cfr GoldCfr(const HuricCommand& c) {
 }
 
 const std::vector<ThesisCorpus>& ThesisCorpora() {
-  static const std::vector<ThesisCorpus> c = {{"RC", "Robocup"}, {"GG", "Simpleset"},
-                                              {"S4R", "S4R"}};
+  static const std::vector<ThesisCorpus> c = {
+      {"RC", "Robocup"}, {"GG", "Simpleset"}, {"S4R", "S4R"}};
   return c;
 }
 
