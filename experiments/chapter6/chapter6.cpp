@@ -9,12 +9,19 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
+#include <tuple>
 
+#include "core/speech/audio.h"
 #include "core/speech/huric.h"
+#include "core/speech/ngram.h"
 #include "core/speech/nlu_score.h"
 #include "core/speech/parser.h"
+#include "core/speech/pocketsphinx_asr.h"
+#include "core/speech/wer.h"
 #include "core/util/error.h"
 #include "core/util/fs.h"
+#include "core/util/hash.h"
 #include "core/util/timer.h"
 #include "experiments/experiment.h"
 
@@ -25,15 +32,58 @@ namespace fs = std::filesystem;
 using namespace hribench::speech;
 
 const std::vector<std::string> kNlu = {"ursus", "floor"};
-const std::vector<std::string> kAsr = {"gold"};
+const std::vector<std::string> kAsr = {"gold", "ps_generic", "ps_domain"};
 
 std::string NluLabel(const std::string& nlu) {
   return nlu == "ursus" ? "URSUS-style rules (ours)" : "verb-lexicon floor (ours)";
 }
-std::string AsrLabel(const std::string& asr) { return asr == "gold" ? "Gold" : asr; }
+std::string AsrLabel(const std::string& asr) {
+  if (asr == "gold") return "Gold";
+  return asr == "ps_generic" ? "pocketsphinx, generic en-us LM" : "pocketsphinx, domain trigram LM";
+}
+std::string AsrRowLabel(const ParamMap& p) {
+  const std::string asr = p.at("params.asr").as_string();
+  if (asr == "gold") return "Gold";
+  return StrCat(AsrLabel(asr), " [", p.at("dataset.voice").as_string(), ", ",
+                p.at("dataset.condition").as_string(), "]");
+}
+
+// One line of a `hribench data speech` manifest.
+struct SpeechItem {
+  std::string corpus, id, voice, condition, wav, transcript;
+};
+
+std::vector<SpeechItem> ReadManifest(const std::string& path) {
+  if (!fs::is_regular_file(path))
+    throw Error(StrCat("dataset.speech_manifest: '", path,
+                       "' not found (expected the manifest.tsv of `hribench data speech`)"));
+  std::istringstream in(ReadFile(path));
+  std::string line;
+  std::getline(in, line);
+  if (line != "corpus\tid\tvoice\tcondition\twav\ttranscript")
+    throw Error(StrCat(path,
+                       ":1: expected the header corpus, id, voice, condition, wav, transcript "
+                       "(tab-separated)"));
+  std::vector<SpeechItem> items;
+  for (int n = 2; std::getline(in, line); ++n) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
+    if (f.size() != 6)
+      throw Error(StrCat(path, ":", n, ": expected 6 tab-separated fields, got ", f.size()));
+    items.push_back({f[0], f[1], f[2], f[3], (fs::path(path).parent_path() / f[4]).string(), f[5]});
+  }
+  return items;
+}
 
 // dataset.root as given, else relative to the source tree (so a run from any folder finds the
 // vendored corpus).
+std::string Slug(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return s;
+}
+
 std::string FindRoot(const std::string& root) {
   if (fs::path(root).is_absolute() || fs::is_directory(root)) return root;
   const std::string alt = (fs::path(HRIBENCH_SOURCE_DIR) / root).string();
@@ -73,6 +123,27 @@ class Chapter6Experiment : public Experiment {
          1e9,
          {},
          "test on the first N used commands of the corpus (0: all)"},
+        {"dataset.speech_manifest",
+         ParamType::kString,
+         Value("data/speech/manifest.tsv"),
+         {},
+         {},
+         {},
+         "audio of the commands (hribench data speech); ASR jobs only"},
+        {"dataset.voice",
+         ParamType::kString,
+         Value("flite:slt"),
+         {},
+         {},
+         {},
+         "synthetic voice of the audio decoded (a manifest voice); ASR jobs only"},
+        {"dataset.condition",
+         ParamType::kString,
+         Value("clean"),
+         {},
+         {},
+         {},
+         "clean or snrN (a manifest condition); ASR jobs only"},
         {"params.train_subsets",
          ParamType::kStringList,
          Value(subsets),
@@ -87,7 +158,9 @@ class Chapter6Experiment : public Experiment {
          {},
          {},
          kAsr,
-         "transcription source: gold = the corpus's transcriptions (Table 6.3, row Gold)"},
+         "transcription source: gold = the corpus's transcriptions (Table 6.3, row Gold); "
+         "ps_generic / ps_domain = pocketsphinx with its generic en-us LM / a trigram LM of the "
+         "training subsets' commands (stand-ins for the thesis's Google, IBM, Bing)"},
         {"params.nlu",
          ParamType::kEnum,
          Value("ursus"),
@@ -185,17 +258,36 @@ class Chapter6Experiment : public Experiment {
       return nlu == "ursus" ? ursus.Parse(words) : floor.Parse(words);
     };
 
+    // Transcriptions: gold words, or pocketsphinx hypotheses (a cached stage shared by the NLU
+    // systems of the same audio).
+    std::vector<std::vector<std::string>> hyps;
+    WerCounter wer;
+    double audio_s = 0, decode_s = 0;
+    if (asr == "gold") {
+      for (const HuricCommand* c : test) hyps.push_back(c->Words());
+    } else {
+      std::tie(hyps, audio_s, decode_s) = Decode(ctx, corpus, test, train, asr);
+      for (size_t i = 0; i < test.size(); ++i) wer.Add(test[i]->Words(), hyps[i]);
+      ctx.Log(StrCat(AsrLabel(asr), ": ", wer.Summary(), "; real-time factor ",
+                     audio_s > 0 ? decode_s / audio_s : 0.0));
+    }
     NluScorer exact(ArgMatch::kExact), head(ArgMatch::kHead);
-    std::string listing = "id\tsentence\tgold\tsystem\n";
-    for (const HuricCommand* c : test) {
-      const std::vector<std::string> words = c->Words();  // asr == gold
-      const Cfr gold = GoldCfr(*c), sys = parse(words);
+    std::string listing = "id\tsentence\ttranscription\tgold\tsystem\n";
+    for (size_t i = 0; i < test.size(); ++i) {
+      const HuricCommand* c = test[i];
+      const Cfr gold = GoldCfr(*c), sys = parse(hyps[i]);
       exact.Add(gold, sys);
       head.Add(gold, sys);
-      listing += c->id + "\t" + c->sentence + "\t" + FormatCfr(gold) + "\t" + FormatCfr(sys) + "\n";
+      std::string h;
+      for (const auto& w : hyps[i]) h += (h.empty() ? "" : " ") + w;
+      listing += c->id + "\t" + c->sentence + "\t" + h + "\t" + FormatCfr(gold) + "\t" +
+                 FormatCfr(sys) + "\n";
     }
+    const std::string tag = asr == "gold" ? asr
+                                          : StrCat(asr, "-", ctx.Str("dataset.voice"), "-",
+                                                   ctx.Str("dataset.condition"));
     WriteFileAtomic(
-        (fs::path(ctx.run_dir()) / StrCat("cfr-", corpus.name, "-", asr, "-", nlu, ".tsv"))
+        (fs::path(ctx.run_dir()) / StrCat("cfr-", corpus.name, "-", Slug(tag), "-", nlu, ".tsv"))
             .string(),
         listing);
     // Time per utterance: the whole test set parsed timing_repeats times.
@@ -203,7 +295,7 @@ class Chapter6Experiment : public Experiment {
     Timer t;
     size_t sink = 0;
     for (int64_t r = 0; r < repeats; ++r)
-      for (const HuricCommand* c : test) sink += parse(c->Words()).size();
+      for (const auto& h : hyps) sink += parse(h).size();
     const double ms_per_utt =
         test.empty() ? 0.0 : t.Millis() / static_cast<double>(repeats * test.size());
     HRIBENCH_CHECK(sink < (size_t{1} << 62));
@@ -247,7 +339,79 @@ class Chapter6Experiment : public Experiment {
             {"args_head_f", h.args_micro.F1()},
             {"arg_classes", classes},
             {"ms_per_utterance", ms_per_utt},
+            {"wer", wer.Wer()},
+            {"ser", wer.Ser()},
+            {"wer_errors", wer.totals().errors()},
+            {"wer_ref_words", wer.totals().ref_words()},
+            {"audio_s", audio_s},
+            {"decode_s", decode_s},
             {"train_ms", train_ms}};
+  }
+
+  // pocketsphinx over the manifest's audio of the test commands: (hypotheses, seconds of audio,
+  // seconds of decoding). Cached as a stage keyed by the audio's and the LM's content.
+  std::tuple<std::vector<std::vector<std::string>>, double, double> Decode(
+      JobContext& ctx, const ThesisCorpus& corpus, const std::vector<const HuricCommand*>& test,
+      const std::vector<HuricCommand>& train, const std::string& asr) const {
+    const std::string manifest = FindRoot(ctx.Str("dataset.speech_manifest"));
+    const std::string voice = ctx.Str("dataset.voice"), condition = ctx.Str("dataset.condition");
+    std::map<std::string, const SpeechItem*> by_id;
+    const std::vector<SpeechItem> items = ReadManifest(manifest);
+    for (const auto& it : items)
+      if (it.corpus == corpus.name && it.voice == voice && it.condition == condition)
+        by_id[it.id] = &it;
+    std::vector<std::string> wavs;
+    std::vector<std::string> input_hashes;
+    for (const HuricCommand* c : test) {
+      auto it = by_id.find(c->id);
+      if (it == by_id.end())
+        throw Error(StrCat(manifest, ": no audio for ", corpus.name, " command ", c->id,
+                           " with voice '", voice, "' and condition '", condition,
+                           "' (dataset.voice / dataset.condition; regenerate with hribench data "
+                           "speech)"));
+      wavs.push_back(it->second->wav);
+      input_hashes.push_back(Sha256Hex(ReadFile(it->second->wav)));
+    }
+    PocketsphinxOptions po;
+    if (asr == "ps_domain") {
+      // Trigram LM of the training subsets' transcriptions (never the tested subset), words the
+      // dictionary lacks mapped to <unk>.
+      const std::set<std::string> dict = DictionaryWords(po.dict);
+      std::vector<std::vector<std::string>> sentences;
+      for (const auto& c : train) {
+        std::vector<std::string> w = c.Words();
+        for (auto& x : w)
+          if (!dict.count(x)) x = "<unk>";
+        sentences.push_back(std::move(w));
+      }
+      const std::string lm_text = TrainArpa(sentences);
+      const fs::path lm = fs::path(ctx.run_dir()) / "lm" / StrCat("domain-", corpus.name, ".arpa");
+      fs::create_directories(lm.parent_path());
+      WriteFileAtomic(lm.string(), lm_text);
+      po.lm = lm.string();
+      input_hashes.push_back(Sha256Hex(lm_text));
+    }
+    const StageSpec spec{"ps_decode", {{"asr", Value(asr)}}, input_hashes, "1"};
+    const Artifact a = ctx.Stage(spec, [&] {
+      PocketsphinxRecognizer rec(po);
+      std::string data;
+      double audio = 0;
+      Timer t;
+      for (const auto& w : wavs) {
+        const Audio au = ReadWav(w);
+        audio += au.Seconds();
+        std::string line;
+        for (const auto& x : rec.Recognize(au)) line += (line.empty() ? "" : " ") + x;
+        data += line + "\n";
+      }
+      return StageOutput{data, {audio, t.Seconds()}};
+    });
+    std::vector<std::vector<std::string>> hyps;
+    std::istringstream in(a.data);
+    for (std::string line; std::getline(in, line);) hyps.push_back(NormaliseWords(line));
+    HRIBENCH_CHECK(hyps.size() == test.size());
+    return {hyps, a.timings.size() > 0 ? a.timings[0] : 0.0,
+            a.timings.size() > 1 ? a.timings[1] : 0.0};
   }
 
   AggregateOutput Aggregate(const std::vector<JobOutcome>& jobs) const override {
@@ -295,7 +459,7 @@ class Chapter6Experiment : public Experiment {
     std::vector<std::pair<std::string, std::string>> order;
     for (const auto& j : jobs) {
       if (!j.ok) continue;
-      const std::pair<std::string, std::string> key = {j.params.at("params.asr").as_string(),
+      const std::pair<std::string, std::string> key = {AsrRowLabel(j.params),
                                                        j.params.at("params.nlu").as_string()};
       if (!by_system.count(key)) order.push_back(key);
       by_system[key][j.result.at("corpus").get<std::string>()] = &j.result;
@@ -348,7 +512,7 @@ class Chapter6Experiment : public Experiment {
                   {"ms_per_utterance", "ms per utterance", 4, "ms"},
                   {"train_ms", "training", 1, "ms"}};
     for (const auto& key : order) {
-      std::vector<Cell> r = {Cell(AsrLabel(key.first)), Cell(NluLabel(key.second))};
+      std::vector<Cell> r = {Cell(key.first), Cell(NluLabel(key.second))};
       for (const auto& c : corpora) {
         auto it = by_system[key].find(c);
         if (it == by_system[key].end()) {
@@ -367,7 +531,7 @@ class Chapter6Experiment : public Experiment {
         if (it == by_system[key].end()) continue;
         const nlohmann::json& j = *it->second;
         std::vector<Cell> r = {Cell(c),
-                               Cell(AsrLabel(key.first)),
+                               Cell(key.first),
                                Cell(NluLabel(key.second)),
                                Cell(j.at("utterances").get<int64_t>()),
                                Cell(j.at("frames_gold").get<int64_t>()),
@@ -380,10 +544,65 @@ class Chapter6Experiment : public Experiment {
                    Cell(j.at("ms_per_utterance").get<double>()),
                    Cell(j.at("train_ms").get<double>())});
       }
+    // Table 6.2: WER/SER per recogniser (voice, condition), from the URSUS job of each (the NLU
+    // system does not change the transcription).
+    Table t62;
+    t62.name = "table_6_2_asr_wer_ser";
+    t62.thesis_reference = "table_6_2_asr_wer_ser";
+    t62.title =
+        "Table 6.2: WER and SER (%) of offline stand-ins: pocketsphinx on synthetic voices "
+        "(the thesis: Google, IBM, Bing on HuRIC v1.2's recordings)";
+    t62.notes =
+        "Stand-ins: the audio is text-to-speech (espeak-ng, flite; `hribench data speech`), the "
+        "recogniser pocketsphinx 5prealpha with the en-us acoustic model; the domain LM is a "
+        "trigram of the other HuRIC subsets' commands (leave-one-subset-out). WER by our "
+        "alignment (checked against NIST sclite in wer_test).";
+    t62.columns = {{"asr", "ASR", 0, ""},         {"rc_wer", "RC WER", 1, "%"},
+                   {"rc_ser", "RC SER", 1, "%"},  {"gg_wer", "GG WER", 1, "%"},
+                   {"gg_ser", "GG SER", 1, "%"},  {"s4r_wer", "S4R WER", 1, "%"},
+                   {"s4r_ser", "S4R SER", 1, "%"}};
+    Table rtf;
+    rtf.name = "table_6_asr_speed";
+    rtf.timing = true;
+    rtf.title = "pocketsphinx real-time factor on this machine (decoding seconds / audio seconds)";
+    rtf.columns = {{"asr", "ASR", 0, ""},
+                   {"corpus", "corpus", 0, ""},
+                   {"audio_s", "audio", 1, "s"},
+                   {"decode_s", "decoding", 1, "s"},
+                   {"rtf", "real-time factor", 3, ""}};
+    std::vector<std::string> asr_rows;
+    std::map<std::string, std::map<std::string, const nlohmann::json*>> asr_by;
+    for (const auto& key : order) {
+      if (key.first == "Gold") continue;
+      if (!asr_by.count(key.first)) asr_rows.push_back(key.first);
+      for (const auto& [c, j] : by_system[key])
+        if (!asr_by[key.first].count(c)) asr_by[key.first][c] = j;
+    }
+    for (const auto& row : asr_rows) {
+      std::vector<Cell> r = {Cell(row)};
+      for (const auto& c : corpora) {
+        auto it = asr_by[row].find(c);
+        if (it == asr_by[row].end()) {
+          r.push_back(Cell::Empty());
+          r.push_back(Cell::Empty());
+          continue;
+        }
+        r.push_back(Cell(it->second->at("wer").get<double>()));
+        r.push_back(Cell(it->second->at("ser").get<double>()));
+        const double au = it->second->at("audio_s").get<double>();
+        const double de = it->second->at("decode_s").get<double>();
+        rtf.AddRow({Cell(row), Cell(c), Cell(au), Cell(de), Cell(au > 0 ? de / au : 0.0)});
+      }
+      t62.AddRow(std::move(r));
+    }
+    if (!asr_rows.empty()) {
+      out.tables.push_back(std::move(t62));
+      out.tables.push_back(std::move(rtf));
+    }
     // Findings: the bars on gold transcriptions.
     for (const auto& c : corpora) {
-      auto u = by_system.find({"gold", "ursus"});
-      auto f = by_system.find({"gold", "floor"});
+      auto u = by_system.find({"Gold", "ursus"});
+      auto f = by_system.find({"Gold", "floor"});
       if (u == by_system.end() || !u->second.count(c)) continue;
       const nlohmann::json& j = *u->second.at(c);
       std::string line = StrCat(c, " (gold transcriptions): URSUS-style AcC ",
