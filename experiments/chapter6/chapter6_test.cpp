@@ -16,9 +16,16 @@ std::vector<std::string> CsvRow(const std::string& csv, const std::string& prefi
   std::string line;
   while (std::getline(in, line)) {
     if (line.rfind(prefix, 0) != 0) continue;
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    std::vector<std::string> cells(1);  // RFC 4180 fields: quotes around text with commas
+    bool quoted = false;
+    for (char ch : line) {
+      if (ch == '"')
+        quoted = !quoted;
+      else if (ch == ',' && !quoted)
+        cells.emplace_back();
+      else
+        cells.back() += ch;
+    }
     return cells;
   }
   return {};
@@ -61,8 +68,8 @@ TEST_CASE("chapter6 end to end on gold transcriptions") {
   CHECK(std::stod(floor[3]) == 0.0);                 // the floor outputs no arguments
   CHECK(std::stod(ursus[6]) > std::stod(floor[6]));  // S4R AcC
   // Per-utterance listing beside the tables.
-  CHECK(ReadFile(d.path + "/r1/cfr-RC-gold-ursus.tsv").rfind("id\tsentence\tgold\tsystem\n", 0) ==
-        0);
+  CHECK(ReadFile(d.path + "/r1/cfr-RC-gold-ursus.tsv")
+            .rfind("id\tsentence\ttranscription\tgold\tsystem\n", 0) == 0);
   // Rerun: everything from the cache, same tables.
   auto c = testing::RunHribench("run " + d.path + "/c6.yaml --jobs 1 --quiet --cache " + d.path +
                                 "/c1 --out " + d.path + "/r3");
@@ -76,4 +83,60 @@ TEST_CASE("chapter6 end to end on gold transcriptions") {
                                 d.path + "/r4 --cache " + d.path + "/c4");
   CHECK(f.code == 1);
   CHECK(f.out.find("dataset.root: '/nonexistent' is not a folder") != std::string::npos);
+}
+
+TEST_CASE("chapter6 end to end through synthetic speech and pocketsphinx") {
+  testing::TempDir d("hribench-chapter6-asr-test");
+  const std::string src = HRIBENCH_SOURCE_DIR;
+  auto g = testing::RunHribench("data speech --out " + d.path + "/speech root=" + src +
+                                "/third_party/huric/en 'corpora=[GG]' max_utterances=4 "
+                                "'voices=[flite:slt]' 'snr_db=[10]'");
+  INFO(g.out);
+  REQUIRE(g.code == 0);
+  const std::string manifest = ReadFile(d.path + "/speech/manifest.tsv");
+  CHECK(manifest.find("GG\t") != std::string::npos);
+  auto g2 = testing::RunHribench("data speech --out " + d.path + "/speech2 root=" + src +
+                                 "/third_party/huric/en 'corpora=[GG]' max_utterances=4 "
+                                 "'voices=[flite:slt]' 'snr_db=[10]'");
+  REQUIRE(g2.code == 0);
+  const std::string some = manifest.substr(manifest.find("GG/flite_slt/snr10/"));
+  const std::string wav = some.substr(0, some.find('\t'));
+  CHECK(ReadFile(d.path + "/speech/" + wav) == ReadFile(d.path + "/speech2/" + wav));
+  WriteFileAtomic(
+      d.path + "/c6.yaml",
+      "experiment: chapter6\n"
+      "dataset:\n  root: " +
+          src +
+          "/third_party/huric/en\n  corpus: GG\n"
+          "  max_utterances: 4\n  speech_manifest: " +
+          d.path +
+          "/speech/manifest.tsv\n"
+          "  voice: flite:slt\n"
+          "params:\n  timing_repeats: 1\n  nlu: ursus\n"
+          "sweep:\n  params.asr: [gold, ps_domain]\n  dataset.condition: [clean, snr10]\n"
+          "outputs:\n  plots: false\n  report: false\n");
+  auto a = testing::RunHribench("run " + d.path + "/c6.yaml --jobs 2 --quiet --cache " + d.path +
+                                "/c1 --out " + d.path + "/r1");
+  INFO(a.out);
+  REQUIRE(a.code == 0);
+  const std::string t62 = ReadFile(d.path + "/r1/tables/table_6_2_asr_wer_ser.csv");
+  const auto clean = CsvRow(t62, "\"pocketsphinx, domain trigram LM [flite:slt, clean]\"");
+  INFO(t62);
+  REQUIRE(clean.size() == 7);
+  // The domain LM on a clear synthetic voice: most words right (measured 0-14% on 4-10 commands).
+  CHECK(std::stod(clean[3]) < 40.0);  // GG WER
+  const auto noisy = CsvRow(t62, "\"pocketsphinx, domain trigram LM [flite:slt, snr10]\"");
+  REQUIRE(noisy.size() == 7);
+  CHECK(std::stod(noisy[3]) > std::stod(clean[3]));  // noise hurts
+  auto b = testing::RunHribench("run " + d.path + "/c6.yaml --jobs 1 --quiet --cache " + d.path +
+                                "/c2 --out " + d.path + "/r2");
+  REQUIRE(b.code == 0);
+  CHECK(ReadFile(d.path + "/r2/tables/table_6_2_asr_wer_ser.csv") == t62);
+  CHECK(ReadFile(d.path + "/r2/tables/table_6_3_nlu_acc_agc.csv") ==
+        ReadFile(d.path + "/r1/tables/table_6_3_nlu_acc_agc.csv"));
+  // A voice the manifest lacks: the error names the manifest and the field.
+  auto e =
+      testing::RunHribench("run " + d.path + "/c6.yaml dataset.voice=flite:kal --quiet --out " +
+                           d.path + "/r3 --cache " + d.path + "/c3");
+  CHECK(e.code == 1);
 }
