@@ -15,7 +15,7 @@ SUFFIX := $(if $(filter default,$(PROFILE)),,-$(PROFILE))
 
 .PHONY: all setup build test reproduce reproduce-chapter3 reproduce-chapter5 reproduce-chapter6 check \
         bench golden \
-        data-chapter3 data-chapter5 fuzz clean format
+        data-chapter3 data-chapter5 data-chapter6 fuzz clean format
 
 all: build
 
@@ -59,9 +59,14 @@ reproduce-chapter3: data-chapter3
 	$(call run_chapter,chapter3)
 	$(call run_chapter,chapter3-3dsp)
 
-# Chapter 6 reads the vendored HuRIC corpus (third_party/huric/): no data step.
-reproduce-chapter6: build
+# Chapter 6 reads the vendored HuRIC corpus (third_party/huric/); its audio is synthesised.
+data-chapter6: build
+	@if [ -f configs/datasets/speech$(SUFFIX).yaml ]; then \
+	  $(HRIBENCH) data speech --config configs/datasets/speech$(SUFFIX).yaml; fi
+
+reproduce-chapter6: data-chapter6
 	$(call run_chapter,chapter6)
+	$(call run_chapter,chapter6-asr)
 
 reproduce: reproduce-chapter3 reproduce-chapter5 reproduce-chapter6
 
