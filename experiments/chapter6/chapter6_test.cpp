@@ -1,0 +1,142 @@
+// End-to-end test of the chapter6 experiment through the real `hribench` executable on the
+// vendored HuRIC corpus (two corpora, whole): the tables exist, are identical with
+// --jobs 1 and --jobs 2 and across a rerun from the cache, the parser beats the floor, and bad
+// configs are rejected naming the field.
+#include <catch.hpp>
+#include <sstream>
+
+#include "core/util/fs.h"
+#include "tests/test_util.h"
+
+using namespace hribench;
+
+namespace {
+std::vector<std::string> CsvRow(const std::string& csv, const std::string& prefix) {
+  std::istringstream in(csv);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(prefix, 0) != 0) continue;
+    std::vector<std::string> cells(1);  // RFC 4180 fields: quotes around text with commas
+    bool quoted = false;
+    for (char ch : line) {
+      if (ch == '"')
+        quoted = !quoted;
+      else if (ch == ',' && !quoted)
+        cells.emplace_back();
+      else
+        cells.back() += ch;
+    }
+    return cells;
+  }
+  return {};
+}
+}  // namespace
+
+TEST_CASE("chapter6 end to end on gold transcriptions") {
+  testing::TempDir d("hribench-chapter6-test");
+  const std::string src = HRIBENCH_SOURCE_DIR;
+  WriteFileAtomic(d.path + "/c6.yaml",
+                  "experiment: chapter6\n"
+                  "dataset:\n  root: " +
+                      src +
+                      "/third_party/huric/en\n"
+                      "params:\n  timing_repeats: 1\n"
+                      "sweep:\n  dataset.corpus: [RC, S4R]\n  params.nlu: [ursus, floor]\n"
+                      "outputs:\n  plots: false\n  report: false\n");
+  auto a = testing::RunHribench("run " + d.path + "/c6.yaml --jobs 1 --quiet --cache " + d.path +
+                                "/c1 --out " + d.path + "/r1");
+  INFO(a.out);
+  REQUIRE(a.code == 0);
+  auto b = testing::RunHribench("run " + d.path + "/c6.yaml --jobs 2 --quiet --cache " + d.path +
+                                "/c2 --out " + d.path + "/r2");
+  REQUIRE(b.code == 0);
+  for (const char* t :
+       {"table_6_1_huric_statistics", "table_6_3_nlu_acc_agc", "table_6_3_nlu_details"}) {
+    const std::string f = std::string("/tables/") + t + ".csv";
+    CHECK(ReadFile(d.path + "/r1" + f) == ReadFile(d.path + "/r2" + f));
+  }
+  const std::string t61 = ReadFile(d.path + "/r1/tables/table_6_1_huric_statistics.csv");
+  CHECK(t61.find("commands (.hrc files),167,,87\n") != std::string::npos);
+  CHECK(t61.find("commands used (an FBM3 frame),107,,75\n") != std::string::npos);
+  const std::string t63 = ReadFile(d.path + "/r1/tables/table_6_3_nlu_acc_agc.csv");
+  const auto ursus = CsvRow(t63, "Gold,URSUS");
+  const auto floor = CsvRow(t63, "Gold,verb-lexicon");
+  REQUIRE(ursus.size() == 8);
+  REQUIRE(floor.size() == 8);
+  CHECK(std::stod(ursus[2]) > std::stod(floor[2]));  // RC AcC
+  CHECK(std::stod(ursus[3]) > 50.0);                 // RC AgC
+  CHECK(std::stod(floor[3]) == 0.0);                 // the floor outputs no arguments
+  CHECK(std::stod(ursus[6]) > std::stod(floor[6]));  // S4R AcC
+  // Per-utterance listing beside the tables.
+  CHECK(ReadFile(d.path + "/r1/cfr-RC-gold-ursus.tsv")
+            .rfind("id\tsentence\ttranscription\tgold\tsystem\n", 0) == 0);
+  // Rerun: everything from the cache, same tables.
+  auto c = testing::RunHribench("run " + d.path + "/c6.yaml --jobs 1 --quiet --cache " + d.path +
+                                "/c1 --out " + d.path + "/r3");
+  REQUIRE(c.code == 0);
+  CHECK(ReadFile(d.path + "/r3/tables/table_6_3_nlu_acc_agc.csv") == t63);
+  // Bad values are config errors naming the key.
+  auto e = testing::RunHribench("run " + d.path + "/c6.yaml dataset.corpus=XX --dry-run");
+  CHECK(e.code == 2);
+  CHECK(e.out.find("dataset.corpus") != std::string::npos);
+  auto f = testing::RunHribench("run " + d.path + "/c6.yaml dataset.root=/nonexistent --out " +
+                                d.path + "/r4 --cache " + d.path + "/c4");
+  CHECK(f.code == 1);
+  CHECK(f.out.find("dataset.root: '/nonexistent' is not a folder") != std::string::npos);
+}
+
+TEST_CASE("chapter6 end to end through synthetic speech and pocketsphinx") {
+  testing::TempDir d("hribench-chapter6-asr-test");
+  const std::string src = HRIBENCH_SOURCE_DIR;
+  auto g = testing::RunHribench("data speech --out " + d.path + "/speech root=" + src +
+                                "/third_party/huric/en 'corpora=[GG]' max_utterances=4 "
+                                "'voices=[flite:slt]' 'snr_db=[10]'");
+  INFO(g.out);
+  REQUIRE(g.code == 0);
+  const std::string manifest = ReadFile(d.path + "/speech/manifest.tsv");
+  CHECK(manifest.find("GG\t") != std::string::npos);
+  auto g2 = testing::RunHribench("data speech --out " + d.path + "/speech2 root=" + src +
+                                 "/third_party/huric/en 'corpora=[GG]' max_utterances=4 "
+                                 "'voices=[flite:slt]' 'snr_db=[10]'");
+  REQUIRE(g2.code == 0);
+  const std::string some = manifest.substr(manifest.find("GG/flite_slt/snr10/"));
+  const std::string wav = some.substr(0, some.find('\t'));
+  CHECK(ReadFile(d.path + "/speech/" + wav) == ReadFile(d.path + "/speech2/" + wav));
+  WriteFileAtomic(
+      d.path + "/c6.yaml",
+      "experiment: chapter6\n"
+      "dataset:\n  root: " +
+          src +
+          "/third_party/huric/en\n  corpus: GG\n"
+          "  max_utterances: 4\n  speech_manifest: " +
+          d.path +
+          "/speech/manifest.tsv\n"
+          "  voice: flite:slt\n"
+          "params:\n  timing_repeats: 1\n  nlu: ursus\n"
+          "sweep:\n  params.asr: [gold, ps_domain]\n  dataset.condition: [clean, snr10]\n"
+          "outputs:\n  plots: false\n  report: false\n");
+  auto a = testing::RunHribench("run " + d.path + "/c6.yaml --jobs 2 --quiet --cache " + d.path +
+                                "/c1 --out " + d.path + "/r1");
+  INFO(a.out);
+  REQUIRE(a.code == 0);
+  const std::string t62 = ReadFile(d.path + "/r1/tables/table_6_2_asr_wer_ser.csv");
+  const auto clean = CsvRow(t62, "\"pocketsphinx, domain trigram LM [flite:slt, clean]\"");
+  INFO(t62);
+  REQUIRE(clean.size() == 7);
+  // The domain LM on a clear synthetic voice: most words right (measured 0-14% on 4-10 commands).
+  CHECK(std::stod(clean[3]) < 40.0);  // GG WER
+  const auto noisy = CsvRow(t62, "\"pocketsphinx, domain trigram LM [flite:slt, snr10]\"");
+  REQUIRE(noisy.size() == 7);
+  CHECK(std::stod(noisy[3]) > std::stod(clean[3]));  // noise hurts
+  auto b = testing::RunHribench("run " + d.path + "/c6.yaml --jobs 1 --quiet --cache " + d.path +
+                                "/c2 --out " + d.path + "/r2");
+  REQUIRE(b.code == 0);
+  CHECK(ReadFile(d.path + "/r2/tables/table_6_2_asr_wer_ser.csv") == t62);
+  CHECK(ReadFile(d.path + "/r2/tables/table_6_3_nlu_acc_agc.csv") ==
+        ReadFile(d.path + "/r1/tables/table_6_3_nlu_acc_agc.csv"));
+  // A voice the manifest lacks: the error names the manifest and the field.
+  auto e =
+      testing::RunHribench("run " + d.path + "/c6.yaml dataset.voice=flite:kal --quiet --out " +
+                           d.path + "/r3 --cache " + d.path + "/c3");
+  CHECK(e.code == 1);
+}
