@@ -13,7 +13,7 @@ HRIBENCH := $(BUILD)/hribench
 # Config/dataset file suffix per profile: default has none.
 SUFFIX := $(if $(filter default,$(PROFILE)),,-$(PROFILE))
 
-.PHONY: all setup build test reproduce reproduce-chapter3 reproduce-chapter5 reproduce-chapter6 check \
+.PHONY: compare-real-scans all setup build test reproduce reproduce-chapter3 reproduce-chapter5 reproduce-chapter6 check \
         bench golden \
         data-chapter3 data-chapter5 data-chapter6 fuzz clean format
 
@@ -67,6 +67,24 @@ data-chapter6: build
 reproduce-chapter6: data-chapter6
 	$(call run_chapter,chapter6)
 	$(call run_chapter,chapter6-asr)
+
+# compare-real-scans [STANFORD=DIR]: issue 12's check on REAL range scans (not shipped: the dragon
+# side scans of the Stanford 3D Scanning Repository, see configs/datasets/stanford-dragon.yaml).
+# The data sanity check, then Chapter 5's SHOT/FPFH/SI matching on the scan pairs the harness
+# chooses, through the harness and through tests/reference/pcl_scan_pairs.cpp (an independent PCL
+# program of the same protocol), side by side; exits 1 when an AUC differs by more than 30%.
+STANFORD ?= data/stanford-scans/dragon_side
+compare-real-scans: build
+	@set -o pipefail; out=results/runs/compare-real-scans; rm -rf $$out; mkdir -p $$out; \
+	$(HRIBENCH) data inspect --config configs/datasets/stanford-dragon.yaml dataset.root=$(STANFORD) \
+	  -j $(JOBS) | tee $$out/inspect.txt; \
+	pairs=$$(awk '$$1 ~ /~/ {split($$1, p, "~"); printf "%s%s:%s", sep, p[1], p[2]; sep=","}' $$out/inspect.txt); \
+	$(HRIBENCH) run configs/chapter5-stanford.yaml dataset.root=$(STANFORD) \
+	  params.method=desc_shot,desc_fpfh,desc_si params.scale=10,15 --jobs $(JOBS) --quiet \
+	  --out $$out/harness && \
+	$(BUILD)/pcl_scan_pairs_reference --conf $(STANFORD)/dragonSideRight.conf --pairs "$$pairs" \
+	  --scales 10,15 --mr mean --quiet --json $$out/reference.json \
+	  --compare $$out/harness/tables/table_5_matching_auc.csv | tee $$out/comparison.txt
 
 reproduce: reproduce-chapter3 reproduce-chapter5 reproduce-chapter6
 

@@ -118,6 +118,9 @@ std::vector<ParamSpec> TombariSpecs() {
   s.push_back(R("random_views.view_distance_min", d.view_distance_min, 0.01, {},
                 "m, camera to placement centre"));
   s.push_back(R("random_views.view_distance_max", d.view_distance_max, 0.01, {}, "m"));
+  s.push_back(I("random_views.supersample", d.random_views_supersample, 1, 8,
+                "render Random Views at this many times the camera's width and height (same "
+                "field of view); Kinect keeps the camera's resolution (issue 12)"));
   s.push_back(R("random_views.triangulation_max_edge", d.triangulation_max_edge, 1.0, {},
                 "2.5D mesh edges longer than this many pixel footprints are cut"));
   s.push_back(I("random_views.min_visible_pixels", d.min_visible_pixels, 1, {},
@@ -184,6 +187,7 @@ int RunTombari(const DataCommandArgs& args) {
   o.model_diagonal = real("model_diagonal");
   o.max_model_vertices = static_cast<size_t>(p.at("max_model_vertices").as_int());
   o.model_sample_spacing_mr = real("model_sample_spacing_mr");
+  o.random_views_supersample = static_cast<int>(integer("random_views.supersample"));
   o.resolution_method = cloud::ParseMeshResolutionMethod(p.at("resolution_method").as_string());
   o.noise_levels_mr.clear();
   for (const auto& n : p.at("noise_levels_mr").as_list()) o.noise_levels_mr.push_back(n.as_real());

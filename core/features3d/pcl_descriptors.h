@@ -2,9 +2,11 @@
 // FPFH (33), Spin Images (153 = (8+1) x (2x8+1) for image width 8). Only pcl_descriptors.cpp
 // includes PCL; this header speaks our own types.
 //
-// All three take the same keypoints and support radius as SBP (issue 4). PCL needs surface
-// normals (SHOT requires them as input even though its own LRF does not use them; FPFH and Spin
-// Images use them); ComputePclNormals estimates them once per cloud. Descriptors containing a
+// All three take the same keypoints and support radius as SBP (issue 4) and all three use surface
+// normals: SHOT's LRF does not, but its histogram bins each neighbour's normal against the LRF's z
+// axis (PCL shot.hpp), so SHOT, FPFH and Spin Images all fall to chance when scene and model
+// normals are oriented inconsistently (issue 12: ComputeOrientedNormals orients them).
+// ComputePclNormals estimates them once per cloud. Descriptors containing a
 // non-finite value (SHOT and SI on sparse neighbourhoods) or computed at a keypoint whose normal
 // is not finite (too few neighbours for PCA: PCL then returns finite but meaningless FPFH/SI
 // histograms) are flagged invalid and counted, never silently used.

@@ -51,6 +51,8 @@ std::string TombariOptions::Check() const {
   if (datasets.empty()) return "datasets: expected at least one of retrieval, random_views, kinect";
   if (!(model_diagonal > 0))
     return StrCat("model_diagonal: expected > 0 (m), got ", model_diagonal);
+  if (random_views_supersample < 1 || random_views_supersample > 8)
+    return StrCat("random_views.supersample: expected 1..8, got ", random_views_supersample);
   if (!(model_sample_spacing_mr >= 0 && model_sample_spacing_mr <= 10))
     return StrCat("model_sample_spacing_mr: expected 0 (mesh) or a value in (0, 10], got ",
                   model_sample_spacing_mr);
@@ -353,6 +355,19 @@ void WriteModels(const DatasetWriter& w, const std::vector<Mesh>& models, cloud:
 
 }  // namespace
 
+// The camera at k x its resolution with the same field of view (pixel centres at (u + 0.5) / k).
+static PinholeCamera ScaledCamera(const PinholeCamera& c, int k) {
+  if (k <= 1) return c;
+  PinholeCamera s = c;
+  s.width = c.width * k;
+  s.height = c.height * k;
+  s.fx = c.fx * k;
+  s.fy = c.fy * k;
+  s.cx = (c.cx + 0.5) * k - 0.5;
+  s.cy = (c.cy + 0.5) * k - 0.5;
+  return s;
+}
+
 TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_root) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string err = o.Check();
@@ -462,19 +477,26 @@ TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_r
         const Rigid3d T_world_camera = RandomLookAt(pl.centre, dist, &vr);
         const Rigid3d T_camera_world = T_world_camera.inverse();
         const ViewBuffers view = rc.Render(o.camera, T_world_camera, 1);
+        // Random Views at random_views_supersample x the camera's resolution (same field of view).
+        const PinholeCamera rv_cam = ScaledCamera(o.camera, o.random_views_supersample);
+        const ViewBuffers rv_view = o.random_views_supersample > 1 && want_rv
+                                        ? rc.Render(rv_cam, T_world_camera, 1)
+                                        : ViewBuffers{};
+        const ViewBuffers& rview = o.random_views_supersample > 1 ? rv_view : view;
         const std::string scene = SceneName(view_index);
         // Lists the instances that are visible enough; same list at every noise level.
-        const auto list = [&](const Mesh& scene_mesh, const std::vector<int>& pix, JobOutput* out) {
+        const auto list = [&](const ViewBuffers& vb, int pixel_factor, const Mesh& scene_mesh,
+                              const std::vector<int>& pix, JobOutput* out) {
           std::vector<int> pixels(pl.models.size(), 0);
           for (int p : pix) {
-            if (view.geom_id[p] >= 0) ++pixels[view.geom_id[p]];
+            if (vb.geom_id[p] >= 0) ++pixels[vb.geom_id[p]];
           }
           cloud::KdTree tree(scene_mesh.vertices);
           std::vector<std::pair<std::string, Rigid3d>> inst;
           for (size_t i = 0; i < pl.models.size(); ++i) {
             const int mi = pl.models[i];
             const Rigid3d T = T_camera_world * pl.T_world_model[i];
-            const double ov = pixels[i] >= o.min_visible_pixels
+            const double ov = pixels[i] >= o.min_visible_pixels * pixel_factor
                                   ? cloud::InstanceOverlap(vmodels[mi].vertices, T, tree,
                                                            static_cast<float>(3.0 * vmodel_mr[mi]))
                                   : 0.0;
@@ -487,11 +509,12 @@ TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_r
           return inst;
         };
         if (want_rv) {
-          const auto grid = BackProject(view.depth, o.camera);
+          const auto grid = BackProject(rview.depth, rv_cam);
           std::vector<int> pix;
-          const Mesh clean = TriangulateRangeImage(grid, o.camera.width, o.camera.height, o.camera,
+          const Mesh clean = TriangulateRangeImage(grid, rv_cam.width, rv_cam.height, rv_cam,
                                                    o.triangulation_max_edge, &pix);
-          const auto inst = list(clean, pix, &jobs_rv[j]);
+          const int k = o.random_views_supersample;
+          const auto inst = list(rview, k * k, clean, pix, &jobs_rv[j]);
           for (size_t l = 0; l < o.noise_levels_mr.size(); ++l) {
             Mesh noisy = clean;
             Rng nrng(DeriveSeed(DeriveSeed(DeriveSeed(base, j), 100 + v), 1000 + l));
@@ -502,7 +525,7 @@ TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_r
           }
           if (view_index < o.previews) {
             previews[j].emplace_back(StrCat("random_views/previews/", scene, ".png"),
-                                     EncodeDepthPreviewPng(view.depth, view.width, view.height));
+                                     EncodeDepthPreviewPng(rview.depth, rview.width, rview.height));
           }
         }
         if (want_kin) {
@@ -518,7 +541,7 @@ TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_r
           double zsum = 0;
           for (const auto& p : scan.vertices) zsum += p.z();
           const double zmean = scan.vertices.empty() ? 0.0 : zsum / scan.vertices.size();
-          const auto inst = list(scan, pix, &jobs_kin[j]);
+          const auto inst = list(view, 1, scan, pix, &jobs_kin[j]);
           wkin.WriteScene(scene, "kinect", 0.0, scan, inst, o.scene_format, 0, view_index,
                           &jobs_kin[j]);
           jobs_kin[j].scenes.back().sensor_sigma_mr = o.kinect.sigma_coeff * zmean * zmean / vmr;
@@ -564,6 +587,7 @@ TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_r
       {"model_diagonal", o.model_diagonal},
       {"max_model_vertices", o.max_model_vertices},
       {"model_sample_spacing_mr", o.model_sample_spacing_mr},
+      {"random_views_supersample", o.random_views_supersample},
       {"noise_levels_mr", o.noise_levels_mr},
       {"retrieval_scenes_per_model", o.retrieval_scenes_per_model},
       {"random_views_scenes", o.random_views_scenes},

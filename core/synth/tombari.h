@@ -66,6 +66,11 @@ struct TombariOptions {
   // view and its nearest point is beyond kinect.min_range + 0.1 m.
   double view_distance_min = 0.6, view_distance_max = 0.9;
   double triangulation_max_edge = 6.0;  // pixel footprints, see TriangulateRangeImage
+  // Random Views rendered at this many times the camera's width and height (same field of view;
+  // min_visible_pixels scales with it): the real benchmark's views are renderings, not Kinect
+  // frames, and their density relative to the model is what the descriptors see (issue 12). The
+  // Kinect set keeps the camera's resolution.
+  int random_views_supersample = 1;
   int min_visible_pixels = 150;         // an instance seen on fewer pixels is not listed
   double min_listed_overlap = 0.05;     // nor one whose InstanceOverlap (3 mr) is below this
   PinholeCamera camera;                 // Kinect v1 intrinsics by default

@@ -7,6 +7,7 @@
 //   pcl_scan_pairs_reference --conf FILE.conf --pairs S:M[,S:M...] [--scales 10,15]
 //       [--descriptors shot,fpfh,si] [--points 1000] [--seed 1] [--noise-mr 0]
 //       [--viewpoint z|origin|X,Y,Z] [--mr model|mean] [--json OUT.json] [--quiet]
+//       [--compare HARNESS_table_5_matching_auc.csv [--tolerance 0.3]]
 //   pcl_scan_pairs_reference --conf FILE.conf --conventions [--pairs S:M,...]
 //
 //   A pair item S:M is (scene scan S, model scan M). A scan is named by the suffix of its file
@@ -87,6 +88,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -702,8 +704,58 @@ void WriteJson(const std::string& path, const std::vector<Result>& rs) {
   out << "]\n";
 }
 
+// --compare CSV: the harness's table_5_matching_auc.csv (columns dataset, noise_mr, scale, method,
+// correspondences, invalid, auc; only its text is read, none of its code) beside this program's
+// pooled AUCs at the same scales: prints both, their ratio, and whether they agree within
+// `tolerance` (relative to this program's value). Returns the number of disagreements.
+int Compare(const std::string& csv_path, const std::vector<Result>& pooled, double tolerance) {
+  std::ifstream in(csv_path);
+  if (!in) Fail(csv_path + ": cannot open");
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> head = Split(line, ',');
+  auto col = [&](const char* name) {
+    for (size_t i = 0; i < head.size(); ++i)
+      if (head[i] == name) return i;
+    Fail(csv_path + ": header: no column '" + name + "'");
+    return size_t{0};
+  };
+  const size_t cs = col("scale"), cm = col("method"), ca = col("auc");
+  std::map<std::pair<std::string, double>, double> harness;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const auto f = Split(line, ',');
+    if (f.size() < head.size()) Fail(csv_path + ": short row '" + line + "'");
+    std::string m = f[cm];
+    for (auto& ch : m) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    harness[{m, std::stod(f[cs])}] = std::stod(f[ca]);
+  }
+  int bad = 0;
+  std::printf("\n%-5s %6s %10s %10s %7s  %s\n", "desc", "scale", "reference", "harness", "ratio",
+              "within");
+  for (const auto& p : pooled) {
+    std::string d = p.descriptor;
+    for (auto& ch : d) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    const auto it = harness.find({d, p.scale});
+    if (it == harness.end()) {
+      std::printf("%-5s %6.1f %10.4f %10s %7s  missing in %s\n", d.c_str(), p.scale, p.auc, "-",
+                  "-", csv_path.c_str());
+      ++bad;
+      continue;
+    }
+    const double ratio = p.auc > 0 ? it->second / p.auc : 0.0;
+    const bool ok = std::abs(it->second - p.auc) <= tolerance * p.auc;
+    bad += ok ? 0 : 1;
+    std::printf("%-5s %6.1f %10.4f %10.4f %7.3f  %s\n", d.c_str(), p.scale, p.auc, it->second,
+                ratio, ok ? "yes" : "NO");
+  }
+  std::printf("%d of %zu outside %.0f%%\n", bad, pooled.size(), tolerance * 100.0);
+  return bad;
+}
+
 int Main(int argc, char** argv) {
-  std::string conf, pairs_arg, json;
+  std::string conf, pairs_arg, json, compare;
+  double tolerance = 0.3;
   bool conventions = false;
   Options o;
   std::string vp = "z", mr_mode = "model";
@@ -738,6 +790,10 @@ int Main(int argc, char** argv) {
       o.quiet = true;
     else if (a == "--mr")
       mr_mode = next();
+    else if (a == "--compare")
+      compare = next();
+    else if (a == "--tolerance")
+      tolerance = std::stod(next());
     else if (a == "-h" || a == "--help") {
       std::printf("see the header comment of tests/reference/pcl_scan_pairs.cpp\n");
       return 0;
@@ -837,6 +893,12 @@ int Main(int argc, char** argv) {
     std::printf("total %.1f s\n",
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   if (!json.empty()) WriteJson(json, all);
+  if (!compare.empty()) {
+    std::vector<Result> pooled;
+    for (const auto& r : all)
+      if (r.scene == "pooled" || pairs.size() == 1) pooled.push_back(r);
+    return Compare(compare, pooled, tolerance) == 0 ? 0 : 1;
+  }
   return 0;
 }
 
