@@ -102,6 +102,7 @@ add_subdirectory(core/learn)
 add_subdirectory(core/eval)
 add_subdirectory(core/features3d)
 add_subdirectory(core/keypoints3d)
+add_subdirectory(core/registration)
 add_subdirectory(experiments)
 # Independent reference programs (PCL only, none of core/ or experiments/) and their tests.
 add_subdirectory(tests/reference)

@@ -16,8 +16,10 @@ target_compile_definitions(hribench_experiments PUBLIC
   HRIBENCH_VERSION="${PROJECT_VERSION}")
 hribench_target_options(hribench_experiments)
 
+add_subdirectory(chapter8)
+
 add_executable(hribench cli/main.cpp)
-target_link_libraries(hribench PRIVATE hribench_experiments)
+target_link_libraries(hribench PRIVATE hribench_experiments hribench_chapter8)
 set_target_properties(hribench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 hribench_target_options(hribench)
 
