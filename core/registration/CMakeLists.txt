@@ -9,3 +9,6 @@ hribench_module(registration DEPS hribench_core_eval hribench_core_cloud hribenc
                 TEST_LIBS hribench_core_features3d hribench_core_keypoints3d)
 target_include_directories(hribench_core_registration SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(hribench_core_registration PRIVATE ${PCL_DEFINITIONS})
+# PCL's registration headers instantiate Eigen code that GCC 12 flags with -Warray-bounds (a
+# false positive inside Eigen's SSE loads); that file only.
+set_source_files_properties(pcl_prerejective.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)

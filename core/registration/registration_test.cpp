@@ -140,8 +140,8 @@ TEST_CASE("point-to-plane ICP and the Ceres robust solve converge from a perturb
                                       .toRotationMatrix();
   init.translation() += Eigen::Vector3d(0.04, -0.03, 0.02);
   const Vector3f c = Vector3f::Zero();
-  const double e0r = RotationErrorDeg(init, T), e0t = TranslationError(init, T, c);
-  REQUIRE(e0r > 4.0);
+  REQUIRE(RotationErrorDeg(init, T) > 4.0);
+  REQUIRE(TranslationError(init, T, c) > 0.04);
 
   IcpOptions io;
   io.max_correspondence_distance = 0.15;
@@ -201,8 +201,13 @@ TEST_CASE("SBP Hamming matches + RANSAC register a partial view", "[registration
       bits.push_back(c.bits);
     return bits;
   };
+  // The model's descriptors are dense (every point; precomputed, as in thesis 8.3), the view's at
+  // SBP keypoints: the grid detector is axis-aligned, so its keypoints on the model and on the
+  // rotated view are not the same surface points.
+  std::vector<int> all(model.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   std::vector<Vector3f> mk, vk;
-  const auto mc = codes(model, detect(model), &mk);
+  const auto mc = codes(model, all, &mk);
   const auto vc = codes(view, detect(view), &vk);
   REQUIRE(mk.size() > 20);
   REQUIRE(vk.size() > 20);
