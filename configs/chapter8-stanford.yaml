@@ -7,12 +7,13 @@ experiment: chapter8
 description: "Object registration from SBP matches on real Stanford dragon scan pairs"
 defaults: [datasets/stanford-dragon]
 dataset:
-  max_scenes: 6
+  max_scenes: 3
 params:
   view: scene
   scale: 15
   keypoints:
-    max: 1000
+    max: 500
+    model_max: 2000
   accept:
     clip_mr: 5
 sweep:

@@ -5,8 +5,9 @@
 //   view     params.view = oracle: the scene points within view_crop_mr of the model placed by
 //            the ground truth (what the thesis's segmentation hands over: the object's cluster);
 //            scene: the whole scene (a scan pair: the other scan).
-//   keypoints  SBP detector (grid variant, params.keypoints.rule) on view and model, at most
-//            params.keypoints.max (evenly strided); every descriptor uses the same keypoints.
+//   keypoints  view: SBP detector (grid variant, params.keypoints.rule), at most
+//            params.keypoints.max (evenly strided); model: dense (every point, strided to
+//            params.keypoints.model_max), precomputed as in 8.3. Every descriptor uses them.
 //   method   sbp_ransac  SBP codes, Hamming matches, ratio + mutual filter, our RANSAC + Umeyama
 //            shot_ransac / fpfh_ransac  PCL SHOT / FPFH, L2 matches, the same filter and RANSAC
 //            fpfh_prerejective  PCL FPFH + pcl::SampleConsensusPrerejective
@@ -165,11 +166,19 @@ class Chapter8 : public Experiment {
         "SBP detector selection rule (5.1.3.2; grid variant)");
     add("params.keypoints.max", ParamType::kInt, Value(800), 10, 1e7,
         "at most this many keypoints per cloud (evenly strided over the detector's)");
+    add("params.keypoints.model_max", ParamType::kInt, Value(3000), 10, 1e7,
+        "model descriptors are dense (precomputed, thesis 8.3): every model point, evenly "
+        "strided to at most this many (the grid detector is axis-aligned, so detector keypoints "
+        "on model and rotated view are different surface points)");
     add("params.normals.radius_mr", ParamType::kReal, Value(5.0), 0.5, 100.0,
         "PCA normal radius (mr) for SHOT/FPFH and refinement");
-    add("params.match.ratio", ParamType::kReal, Value(0.95), 0.01, 1.0,
-        "ratio test d1/d2 < ratio (1: no test)");
-    add("params.match.mutual", ParamType::kBool, Value(true), {}, {}, "mutual nearest filter");
+    // Defaults off: against a dense model the nearest and second-nearest model descriptors are
+    // usually neighbouring surface points with near-identical descriptors, so the ratio test and
+    // the mutual check discard most correct matches (measured on chapter8-small: FPFH + RANSAC
+    // 0% -> 14-36% success with them off).
+    add("params.match.ratio", ParamType::kReal, Value(1.0), 0.01, 1.0,
+        "ratio test d1/d2 < ratio (1: no test, only exact ties dropped)");
+    add("params.match.mutual", ParamType::kBool, Value(false), {}, {}, "mutual nearest filter");
     add("params.ransac.iterations", ParamType::kInt, Value(20000), 1, 1e8, "max hypotheses");
     add("params.ransac.inlier_mr", ParamType::kReal, Value(3.0), 0.1, 100.0,
         "inlier distance (mr)");
@@ -405,6 +414,7 @@ json Chapter8::RunJob(JobContext& ctx) const {
         view.points = scene.cloud.points;
         view.faces = scene.faces;
       }
+      const double view_s = seg_t.Seconds();
       view.hash = CloudHash(view.points);
       row["view_points"] = view.points.size();
       if (view.points.size() < 10) {
@@ -412,8 +422,11 @@ json Chapter8::RunJob(JobContext& ctx) const {
         rows.push_back(row);
         continue;
       }
-      double kp_s_m = 0, kp_s_v = 0;
-      const std::vector<int> mkp = StageKeypoints(ctx, model, R, rule, kmax, &kp_s_m);
+      double kp_s_v = 0;
+      const int mmax = static_cast<int>(ctx.Int("params.keypoints.model_max"));
+      std::vector<int> mkp;
+      for (int k = 0, n = static_cast<int>(model.points.size()); k < std::min(n, mmax); ++k)
+        mkp.push_back(n <= mmax ? k : static_cast<int>(static_cast<int64_t>(k) * n / mmax));
       const std::vector<int> vkp = StageKeypoints(ctx, view, R, rule, kmax, &kp_s_v);
       std::vector<Vector3f> mk, vk;
       for (int i : mkp) mk.push_back(model.points[i]);
@@ -501,7 +514,7 @@ json Chapter8::RunJob(JobContext& ctx) const {
                      {"model_descriptors_s", md.seconds},
                      {"matching_s", ca.timings.size() > 0 ? ca.timings[0] : 0.0},
                      {"ransac_s", ca.timings.size() > 1 ? ca.timings[1] : 0.0},
-                     {"view_s", seg_t.Seconds()}};
+                     {"view_s", view_s}};
       if (!coarse_ok) {
         row["status"] = msg;
         row["timing"] = timing;
