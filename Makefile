@@ -12,7 +12,7 @@ HRIBENCH := $(BUILD)/hribench
 # Config/dataset file suffix per profile: default has none.
 SUFFIX := $(if $(filter default,$(PROFILE)),,-$(PROFILE))
 
-.PHONY: all setup build test reproduce reproduce-chapter3 reproduce-chapter5 check bench golden \
+.PHONY: all setup build test reproduce reproduce-chapter3 reproduce-chapter5 reproduce-chapter8 check bench golden \
         data-chapter3 data-chapter5 fuzz clean format
 
 all: build
@@ -57,7 +57,14 @@ reproduce-chapter3: data-chapter3
 	$(call run_chapter,chapter3)
 	$(call run_chapter,chapter3-3dsp)
 
-reproduce: reproduce-chapter3 reproduce-chapter5
+# Chapter 8 runs on the Chapter 5 benchmark data (and, with STANFORD=/path/to/dragon_side, on the
+# real Stanford dragon scan pairs, which are not shipped).
+reproduce-chapter8: data-chapter5
+	$(call run_chapter,chapter8)
+	@if [ -n "$(STANFORD)" ]; then $(HRIBENCH) run configs/chapter8-stanford.yaml \
+	  dataset.root=$(STANFORD) --jobs $(JOBS); fi
+
+reproduce: reproduce-chapter3 reproduce-chapter5 reproduce-chapter8
 
 # check: every golden folder results/golden/<config>/ is compared with a fresh small-profile run.
 check:
