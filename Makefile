@@ -13,8 +13,8 @@ HRIBENCH := $(BUILD)/hribench
 # Config/dataset file suffix per profile: default has none.
 SUFFIX := $(if $(filter default,$(PROFILE)),,-$(PROFILE))
 
-.PHONY: compare-real-scans all setup build test reproduce reproduce-chapter3 reproduce-chapter5 reproduce-chapter6 check \
-        bench golden \
+.PHONY: compare-real-scans all setup build test reproduce reproduce-chapter3 reproduce-chapter5 \
+        reproduce-chapter6 reproduce-chapter8 check bench golden \
         data-chapter3 data-chapter5 data-chapter6 fuzz clean format
 
 all: build
@@ -73,20 +73,28 @@ reproduce-chapter6: data-chapter6
 # The data sanity check, then Chapter 5's SHOT/FPFH/SI matching on the scan pairs the harness
 # chooses, through the harness and through tests/reference/pcl_scan_pairs.cpp (an independent PCL
 # program of the same protocol), side by side; exits 1 when an AUC differs by more than 30%.
-STANFORD ?= data/stanford-scans/dragon_side
+STANFORD_DIR = $(or $(STANFORD),data/stanford-scans/dragon_side)
 compare-real-scans: build
 	@set -o pipefail; out=results/runs/compare-real-scans; rm -rf $$out; mkdir -p $$out; \
-	$(HRIBENCH) data inspect --config configs/datasets/stanford-dragon.yaml dataset.root=$(STANFORD) \
+	$(HRIBENCH) data inspect --config configs/datasets/stanford-dragon.yaml dataset.root=$(STANFORD_DIR) \
 	  -j $(JOBS) | tee $$out/inspect.txt; \
 	pairs=$$(awk '$$1 ~ /~/ {split($$1, p, "~"); printf "%s%s:%s", sep, p[1], p[2]; sep=","}' $$out/inspect.txt); \
-	$(HRIBENCH) run configs/chapter5-stanford.yaml dataset.root=$(STANFORD) \
+	$(HRIBENCH) run configs/chapter5-stanford.yaml dataset.root=$(STANFORD_DIR) \
 	  params.method=desc_shot,desc_fpfh,desc_si params.scale=10,15 --jobs $(JOBS) --quiet \
 	  --out $$out/harness && \
-	$(BUILD)/pcl_scan_pairs_reference --conf $(STANFORD)/dragonSideRight.conf --pairs "$$pairs" \
+	$(BUILD)/pcl_scan_pairs_reference --conf $(STANFORD_DIR)/dragonSideRight.conf --pairs "$$pairs" \
 	  --scales 10,15 --mr mean --quiet --json $$out/reference.json \
 	  --compare $$out/harness/tables/table_5_matching_auc.csv | tee $$out/comparison.txt
 
-reproduce: reproduce-chapter3 reproduce-chapter5 reproduce-chapter6
+
+# Chapter 8 runs on the Chapter 5 benchmark data (and, with STANFORD=/path/to/dragon_side, on the
+# real Stanford dragon scan pairs, which are not shipped).
+reproduce-chapter8: data-chapter5
+	$(call run_chapter,chapter8)
+	@if [ -n "$(STANFORD)" ]; then $(HRIBENCH) run configs/chapter8-stanford.yaml \
+	  dataset.root=$(STANFORD) --jobs $(JOBS); fi
+
+reproduce: reproduce-chapter3 reproduce-chapter5 reproduce-chapter6 reproduce-chapter8
 
 # check: every golden folder results/golden/<config>/ is compared with a fresh small-profile run.
 check:
