@@ -10,10 +10,10 @@ target_link_libraries(hribench_experiments PUBLIC
   hribench_core_util hribench_core_cloud hribench_core_synth hribench_core_image
   hribench_core_learn hribench_core_eval hribench_core_features3d hribench_core_keypoints3d
   yaml-cpp nlohmann_json::nlohmann_json)
-target_compile_definitions(hribench_experiments PUBLIC
-  ${HRIBENCH_SOURCE_DIR_DEF}
-  HRIBENCH_GIT_COMMIT="${HRIBENCH_GIT_COMMIT}"
-  HRIBENCH_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(hribench_experiments PUBLIC ${HRIBENCH_SOURCE_DIR_DEF})
+# The commit only where provenance reads it: a new commit recompiles one file, not the folder.
+set_source_files_properties(runner.cpp PROPERTIES COMPILE_DEFINITIONS
+  "HRIBENCH_GIT_COMMIT=\"${HRIBENCH_GIT_COMMIT}\";HRIBENCH_VERSION=\"${PROJECT_VERSION}\"")
 hribench_target_options(hribench_experiments)
 
 add_subdirectory(chapter8)
