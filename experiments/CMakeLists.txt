@@ -26,3 +26,7 @@ foreach(t ${exp_tests})
   hribench_add_test(${tn} SOURCES ${t} LIBS hribench_experiments)
   add_dependencies(${tn} hribench)
 endforeach()
+
+# Chapters in their own folders (each an OBJECT library linked into hribench, so its
+# registrations are linked in).
+add_subdirectory(chapter7)

@@ -53,7 +53,7 @@ RTCScene NewMeshScene(RTCDevice device, const Mesh& mesh) {
   return scene;
 }
 
-void SetTransform(RTCGeometry g, const Eigen::Isometry3f& T) {
+void SetTransform(RTCGeometry g, const Eigen::Affine3f& T) {
   float xfm[12];  // 3x4 column major
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 3; ++r) xfm[3 * c + r] = T.matrix()(r, c);
@@ -124,7 +124,7 @@ void LidarScene::Commit() {
   rtcCommitScene(m.static_scene);
   RTCGeometry sg = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_INSTANCE);
   rtcSetGeometryInstancedScene(sg, m.static_scene);
-  SetTransform(sg, Eigen::Isometry3f::Identity());
+  SetTransform(sg, Eigen::Affine3f::Identity());
   rtcAttachGeometryByID(m.top, sg, 0);
   rtcReleaseGeometry(sg);
   for (const Mesh& p : m.prototypes) {
@@ -134,7 +134,7 @@ void LidarScene::Commit() {
   for (size_t i = 0; i < m.instance_proto.size(); ++i) {
     RTCGeometry g = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(g, m.proto_scenes[m.instance_proto[i]]);
-    SetTransform(g, Eigen::Isometry3f::Identity());
+    SetTransform(g, Eigen::Affine3f::Identity());
     rtcAttachGeometryByID(m.top, g, static_cast<unsigned>(i + 1));
     rtcDisableGeometry(g);
     m.instances.push_back(g);  // keeps a reference for per-frame updates
@@ -146,7 +146,7 @@ void LidarScene::Commit() {
   m.committed = true;
 }
 
-void LidarScene::SetInstance(int instance, const Eigen::Isometry3f& T_world_object, bool visible) {
+void LidarScene::SetInstance(int instance, const Eigen::Affine3f& T_world_object, bool visible) {
   Impl& m = *impl_;
   HRIBENCH_CHECK(m.committed && instance >= 0 && instance < static_cast<int>(m.instances.size()));
   RTCGeometry g = m.instances[instance];

@@ -59,8 +59,9 @@ class LidarScene {
   int AddInstance(int prototype);
   // Builds the static and prototype BVHs once.
   void Commit();
-  // Moves / shows / hides an instance; takes effect at the next Update.
-  void SetInstance(int instance, const Eigen::Isometry3f& T_world_object, bool visible);
+  // Moves / shows / hides an instance (any affine map: people are scaled meshes); takes effect at
+  // the next Update.
+  void SetInstance(int instance, const Eigen::Affine3f& T_world_object, bool visible);
   // Re-commits the top level (instance transforms only).
   void Update();
   int num_instances() const;
