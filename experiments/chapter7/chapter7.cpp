@@ -447,19 +447,22 @@ AggregateOutput Chapter7::Aggregate(const std::vector<JobOutcome>& jobs) const {
   out.findings.push_back(StrCat("**All Chapter 7 results are on SIMULATED data.** ", kSimulated));
   {
     // Table 7.1 targets.
-    int exact = 0, n = 0;
+    int frames_ok = 0, people_ok = 0, n = 0;
     double worst = 0;
     for (const auto& [id, r] : by_seq) {
       const auto& th = thesis.at(static_cast<size_t>(id - 1));
       ++n;
-      exact += r.at("frames").get<int>() == th.frames && r.at("people").get<int>() == th.people;
+      frames_ok += r.at("frames").get<int>() == th.frames;
+      people_ok += r.at("people").get<int>() == th.people;
       worst = std::max(worst, std::abs(Num(r, "avg_people_per_frame") - th.avg_people_per_frame));
     }
     if (n > 0)
-      out.findings.push_back(StrCat("Table 7.1: ", exact, " of ", n,
-                                    " sequences have the thesis's frame and people counts; largest "
-                                    "|avg people per frame - thesis| = ",
-                                    FormatReal(worst, 3), " (target <= 0.05)."));
+      out.findings.push_back(StrCat(
+          "Table 7.1: ", frames_ok, " of ", n, " sequences have the thesis's frame count",
+          frames_ok < n ? " (a profile that caps the frames, e.g. small, keeps the rate instead)"
+                        : "",
+          ", ", people_ok, " of ", n, " its people count; largest |avg people per frame - thesis| = ",
+          FormatReal(worst, 3), " (target <= 0.05)."));
   }
   for (const std::string cl : {"ground2d", "3d"}) {
     for (const std::string tr : {"nn", "kalman"}) {
