@@ -12,8 +12,8 @@ HRIBENCH := $(BUILD)/hribench
 # Config/dataset file suffix per profile: default has none.
 SUFFIX := $(if $(filter default,$(PROFILE)),,-$(PROFILE))
 
-.PHONY: all setup build test reproduce reproduce-chapter3 reproduce-chapter5 check bench golden \
-        data-chapter3 data-chapter5 fuzz clean format
+.PHONY: all setup build test reproduce reproduce-chapter3 reproduce-chapter5 reproduce-chapter7 \
+        check bench golden data-chapter3 data-chapter5 data-chapter7 fuzz clean format
 
 all: build
 
@@ -34,6 +34,11 @@ test: build
 data-chapter5: build
 	@if [ -f configs/datasets/tombari$(SUFFIX).yaml ]; then \
 	  $(HRIBENCH) data tombari --config configs/datasets/tombari$(SUFFIX).yaml; fi
+
+# Chapter 7: SIMULATED InLiDa-like VLP-16 sequences (the real InLiDa is not available).
+data-chapter7: build
+	@if [ -f configs/datasets/inlida$(SUFFIX).yaml ]; then \
+	  $(HRIBENCH) data inlida --config configs/datasets/inlida$(SUFFIX).yaml; fi
 
 data-chapter3: build
 	@if [ -f configs/datasets/imageclef2012-synth$(SUFFIX).yaml ]; then \
@@ -57,7 +62,10 @@ reproduce-chapter3: data-chapter3
 	$(call run_chapter,chapter3)
 	$(call run_chapter,chapter3-3dsp)
 
-reproduce: reproduce-chapter3 reproduce-chapter5
+reproduce-chapter7: data-chapter7
+	$(call run_chapter,chapter7)
+
+reproduce: reproduce-chapter3 reproduce-chapter5 reproduce-chapter7
 
 # check: every golden folder results/golden/<config>/ is compared with a fresh small-profile run.
 check:
