@@ -82,13 +82,12 @@ bool BackgroundModel::IsBackground(const Eigen::Vector3f& p) const {
   return background_.count(Key(Cell(p.x(), s), Cell(p.y(), s), Cell(p.z(), s))) > 0;
 }
 
-std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3f>& pts,
-                                                double tol, bool use_z) {
+std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3f>& pts, double tol,
+                                                bool use_z) {
   const int n = static_cast<int>(pts.size());
   std::unordered_map<int64_t, std::vector<int>> grid;
   const auto key = [&](const Eigen::Vector3f& p, int dx, int dy, int dz) {
-    return PackKey(Cell(p.x(), tol) + dx, Cell(p.y(), tol) + dy,
-                   use_z ? Cell(p.z(), tol) + dz : 0);
+    return PackKey(Cell(p.x(), tol) + dx, Cell(p.y(), tol) + dy, use_z ? Cell(p.z(), tol) + dz : 0);
   };
   for (int i = 0; i < n; ++i) grid[key(pts[i], 0, 0, 0)].push_back(i);
   std::vector<int> parent(n);

@@ -20,9 +20,9 @@
 namespace hribench::people {
 
 struct BackgroundModelOptions {
-  double voxel_size = 0.15;      // m, edge of the background voxels
-  int min_hits = 1;              // background frames that must hit a voxel to make it background
-  int dilation = 1;              // voxels around a background voxel that also count (noise margin)
+  double voxel_size = 0.15;  // m, edge of the background voxels
+  int min_hits = 1;          // background frames that must hit a voxel to make it background
+  int dilation = 1;          // voxels around a background voxel that also count (noise margin)
   std::string Check() const;
 };
 
@@ -45,8 +45,8 @@ class BackgroundModel {
 };
 
 enum class ClusteringMode { kGround2D, k3D };
-const char* ClusteringModeName(ClusteringMode m);                 // "ground2d", "3d"
-ClusteringMode ParseClusteringMode(const std::string& name);       // throws listing valid names
+const char* ClusteringModeName(ClusteringMode m);             // "ground2d", "3d"
+ClusteringMode ParseClusteringMode(const std::string& name);  // throws listing valid names
 std::vector<std::string> ClusteringModeNames();
 
 struct DetectorOptions {

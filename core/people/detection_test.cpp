@@ -42,7 +42,7 @@ TEST_CASE("background removal, outliers, robot exclusion", "[people]") {
   CHECK_FALSE(bg.IsBackground({1.f, 0.f, 1.f}));
   std::vector<Eigen::Vector3f> frame = Room();
   AddPerson(&frame, 1.f, 0.5f);
-  AddPerson(&frame, -2.f, -1.f);   // the robot
+  AddPerson(&frame, -2.f, -1.f);       // the robot
   frame.emplace_back(0.f, 2.f, 1.5f);  // an isolated return
   DetectorOptions o;
   const Eigen::Vector2d robot(-2.0, -1.0);

@@ -67,7 +67,7 @@ MotSummary MotAccumulator::Compute() const {
   MotSummary s;
   s.num_frames = static_cast<int>(frames_.size());
   // --- CLEAR-MOT
-  std::map<int, int> last_match;       // gt id -> hyp id it was last matched to (any frame)
+  std::map<int, int> last_match;        // gt id -> hyp id it was last matched to (any frame)
   std::map<int, int> prev_frame_match;  // gt id -> hyp id matched in the previous frame
   double dist_sum = 0.0;
   for (const Frame& f : frames_) {
@@ -126,12 +126,13 @@ MotSummary MotAccumulator::Compute() const {
     prev_frame_match = std::move(this_frame);
   }
   s.num_detections = s.num_matches + s.num_switches;
-  s.mota = s.num_objects > 0 ? 1.0 - static_cast<double>(s.num_misses + s.num_false_positives +
-                                                         s.num_switches) /
-                                         static_cast<double>(s.num_objects)
-                             : kNaN;
+  s.mota = s.num_objects > 0
+               ? 1.0 - static_cast<double>(s.num_misses + s.num_false_positives + s.num_switches) /
+                           static_cast<double>(s.num_objects)
+               : kNaN;
   s.motp = Ratio(dist_sum, static_cast<double>(s.num_detections));
-  s.precision = Ratio(static_cast<double>(s.num_detections), static_cast<double>(s.num_predictions));
+  s.precision =
+      Ratio(static_cast<double>(s.num_detections), static_cast<double>(s.num_predictions));
   s.recall = Ratio(static_cast<double>(s.num_detections), static_cast<double>(s.num_objects));
 
   // --- Identity metrics: dense indices of the trajectories.

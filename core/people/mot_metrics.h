@@ -1,15 +1,16 @@
 // Multi-object tracking metrics on per-frame distance matrices:
 //  - CLEAR-MOT (Bernardin & Stiefelhagen, "Evaluating Multiple Object Tracking Performance: The
 //    CLEAR MOT Metrics", EURASIP JIVP 2008): correspondences of frame t-1 are kept while their
-//    distance stays matchable, the rest are assigned by the Hungarian method; a mismatch (ID switch)
-//    is a ground-truth object matched to a hypothesis other than the one it was last matched to.
-//    MOTA = 1 - (misses + false positives + switches) / ground-truth objects;
-//    MOTP = sum of the matched distances / number of matches (a distance: lower is better; metres
-//    for our ground-plane positions). Counting follows py-motmetrics (num_matches excludes switches,
+//    distance stays matchable, the rest are assigned by the Hungarian method; a mismatch (ID
+//    switch) is a ground-truth object matched to a hypothesis other than the one it was last
+//    matched to. MOTA = 1 - (misses + false positives + switches) / ground-truth objects; MOTP =
+//    sum of the matched distances / number of matches (a distance: lower is better; metres for our
+//    ground-plane positions). Counting follows py-motmetrics (num_matches excludes switches,
 //    num_detections = matches + switches), whose published test cases the unit test reproduces.
 //  - Identity metrics (Ristani et al., "Performance Measures and a Data Set for Multi-Target,
 //    Multi-Camera Tracking", ECCV-W 2016): one global bipartite matching of ground-truth and
-//    hypothesis trajectories maximising IDTP; IDF1 = 2 IDTP / (ground-truth + hypothesis detections).
+//    hypothesis trajectories maximising IDTP; IDF1 = 2 IDTP / (ground-truth + hypothesis
+//    detections).
 //  - HOTA (Luiten et al., "HOTA: A Higher Order Metric for Evaluating Multi-Object Tracking",
 //    IJCV 2021), as TrackEval computes it: similarity S = max(0, 1 - d / hota_zero_distance), 19
 //    thresholds alpha = 0.05..0.95, HOTA = mean over alpha of sqrt(DetA * AssA).
@@ -33,21 +34,21 @@ struct MotMetricsOptions {
 
 struct MotSummary {
   int num_frames = 0;
-  long num_objects = 0;       // ground-truth detections over all frames
-  long num_predictions = 0;   // hypothesis detections over all frames
-  long num_matches = 0;       // matched pairs that are not switches
-  long num_switches = 0;      // identity switches (mismatches)
+  long num_objects = 0;      // ground-truth detections over all frames
+  long num_predictions = 0;  // hypothesis detections over all frames
+  long num_matches = 0;      // matched pairs that are not switches
+  long num_switches = 0;     // identity switches (mismatches)
   long num_false_positives = 0;
   long num_misses = 0;
-  long num_detections = 0;    // num_matches + num_switches
-  double mota = 0.0;          // NaN when there are no ground-truth objects
-  double motp = 0.0;          // mean matched distance; NaN without matches
-  double precision = 0.0;     // num_detections / num_predictions
-  double recall = 0.0;        // num_detections / num_objects
+  long num_detections = 0;  // num_matches + num_switches
+  double mota = 0.0;        // NaN when there are no ground-truth objects
+  double motp = 0.0;        // mean matched distance; NaN without matches
+  double precision = 0.0;   // num_detections / num_predictions
+  double recall = 0.0;      // num_detections / num_objects
   long idtp = 0, idfp = 0, idfn = 0;
   double idp = 0.0, idr = 0.0, idf1 = 0.0;
   double hota = 0.0, deta = 0.0, assa = 0.0, loca = 0.0;  // NaN when HOTA is disabled
-  std::string ToString() const;  // one line
+  std::string ToString() const;                           // one line
 };
 
 // Collects frames, then computes every metric. Ids are any ints (ground truth and hypotheses have

@@ -29,12 +29,12 @@ void Add(MotAccumulator& acc, std::vector<int> g, std::vector<int> h,
 // The sequence of py-motmetrics' test_mota_motp and test_extract_counts.
 MotAccumulator MotaMotpSequence(MotMetricsOptions o = {}) {
   MotAccumulator acc(o);
-  Add(acc, {}, {1, 2}, {});                               // all FP
-  Add(acc, {1, 2}, {}, {});                               // all miss
-  Add(acc, {1, 2}, {1, 2}, {{1, 0.5}, {0.3, 1}});         // match
-  Add(acc, {1, 2}, {1, 2}, {{0.2, NaN}, {NaN, 0.1}});     // switch
-  Add(acc, {1, 2}, {1, 2}, {{5, 1}, {1, 5}});             // keeps history over a better match
-  Add(acc, {}, {}, {});                                   // no data
+  Add(acc, {}, {1, 2}, {});                            // all FP
+  Add(acc, {1, 2}, {}, {});                            // all miss
+  Add(acc, {1, 2}, {1, 2}, {{1, 0.5}, {0.3, 1}});      // match
+  Add(acc, {1, 2}, {1, 2}, {{0.2, NaN}, {NaN, 0.1}});  // switch
+  Add(acc, {1, 2}, {1, 2}, {{5, 1}, {1, 5}});          // keeps history over a better match
+  Add(acc, {}, {}, {});                                // no data
   return acc;
 }
 }  // namespace

@@ -48,12 +48,12 @@ class NearestNeighbourTracker {
 };
 
 struct KalmanOptions {
-  double accel_sigma = 1.5;        // m/s^2, white-noise acceleration of the CV model
-  double measurement_sigma = 0.1;  // m, centroid noise (std. dev. per axis)
+  double accel_sigma = 1.5;          // m/s^2, white-noise acceleration of the CV model
+  double measurement_sigma = 0.1;    // m, centroid noise (std. dev. per axis)
   double initial_speed_sigma = 1.0;  // m/s, prior on the velocity of a new track
-  double gate = 1.0;               // m, largest predicted-to-detection distance
-  int min_hits = 3;                // consecutive hits that confirm a track (birth)
-  int max_missed = 5;              // missed frames that end a confirmed track (death)
+  double gate = 1.0;                 // m, largest predicted-to-detection distance
+  int min_hits = 3;                  // consecutive hits that confirm a track (birth)
+  int max_missed = 5;                // missed frames that end a confirmed track (death)
   std::string Check() const;
 };
 

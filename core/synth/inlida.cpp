@@ -25,9 +25,12 @@ const char* InlidaLocationName(InlidaLocation l) {
 }
 const char* InlidaPathsName(InlidaPaths p) {
   switch (p) {
-    case InlidaPaths::kSimple: return "simple";
-    case InlidaPaths::kComplex: return "complex";
-    case InlidaPaths::kGroups: return "groups";
+    case InlidaPaths::kSimple:
+      return "simple";
+    case InlidaPaths::kComplex:
+      return "complex";
+    case InlidaPaths::kGroups:
+      return "groups";
   }
   return "?";
 }
@@ -93,7 +96,7 @@ struct Box2 {
 };
 
 struct Room {
-  Box2 area;                      // inside of the walls
+  Box2 area;  // inside of the walls
   double height = 3.0;
   std::vector<std::pair<Eigen::Vector3f, Eigen::Vector3f>> furniture;  // boxes
   Eigen::Vector2d sensor_xy;
@@ -106,22 +109,22 @@ Room MakeRoom(InlidaLocation loc) {
   if (loc == InlidaLocation::kCorridor) {
     r.area = {{-15.0, -1.4}, {15.0, 1.4}};
     r.height = 3.0;
-    r.furniture = {{V(-8.0f, 1.0f, 0.f), V(-6.5f, 1.4f, 0.45f)},   // bench
-                   {V(4.0f, -1.4f, 0.f), V(4.4f, -1.0f, 0.8f)},    // bin
-                   {V(8.0f, -1.4f, 0.f), V(10.0f, -1.0f, 1.8f)},   // lockers
+    r.furniture = {{V(-8.0f, 1.0f, 0.f), V(-6.5f, 1.4f, 0.45f)},    // bench
+                   {V(4.0f, -1.4f, 0.f), V(4.4f, -1.0f, 0.8f)},     // bin
+                   {V(8.0f, -1.4f, 0.f), V(10.0f, -1.0f, 1.8f)},    // lockers
                    {V(-12.f, -1.4f, 0.f), V(-11.2f, -0.9f, 1.1f)},  // cabinet
-                   {V(12.0f, 1.1f, 0.f), V(12.3f, 1.4f, 2.0f)}};   // door frame
+                   {V(12.0f, 1.1f, 0.f), V(12.3f, 1.4f, 2.0f)}};    // door frame
     r.sensor_xy = {0.0, 1.0};
     r.robot_a = {3.0, -0.3};
     r.robot_b = {-4.0, 0.3};
   } else {
     r.area = {{-8.0, -6.0}, {8.0, 6.0}};
     r.height = 4.0;
-    r.furniture = {{V(-2.0f, 2.0f, 0.f), V(-0.4f, 2.8f, 0.75f)},  // table
-                   {V(1.0f, -3.5f, 0.f), V(2.6f, -2.7f, 0.75f)},  // table
-                   {V(3.0f, 2.0f, 0.f), V(3.5f, 2.5f, 4.0f)},     // column
+    r.furniture = {{V(-2.0f, 2.0f, 0.f), V(-0.4f, 2.8f, 0.75f)},   // table
+                   {V(1.0f, -3.5f, 0.f), V(2.6f, -2.7f, 0.75f)},   // table
+                   {V(3.0f, 2.0f, 0.f), V(3.5f, 2.5f, 4.0f)},      // column
                    {V(-4.0f, -1.0f, 0.f), V(-3.5f, -0.5f, 4.0f)},  // column
-                   {V(-8.0f, 3.5f, 0.f), V(-6.8f, 6.0f, 1.1f)}};  // counter
+                   {V(-8.0f, 3.5f, 0.f), V(-6.8f, 6.0f, 1.1f)}};   // counter
     // Stairs in the corner: five steps of 0.18 m.
     for (int k = 0; k < 5; ++k)
       r.furniture.push_back({V(5.0f + 0.6f * k, -6.0f, 0.f), V(8.0f, -4.5f, 0.18f * (k + 1))});
@@ -182,7 +185,7 @@ struct Path {
         size_t j = i;
         while (j > 1 && (p[j] - p[j - 1]).norm() < 1e-6) --j;
         *dir = (p[j] - p[j - 1]).norm() > 1e-6 ? Eigen::Vector2d(p[j] - p[j - 1])
-                                              : Eigen::Vector2d(1, 0);
+                                               : Eigen::Vector2d(1, 0);
         return p[i - 1] + w * d;
       }
     }
@@ -224,8 +227,8 @@ Path SimplePath(const Room& r, double duration, double speed, Rng& rng) {
 }
 
 // Complex paths (random waypoints, turns and crossings) and groups' leaders (with standing).
-Path WaypointPath(const Room& r, double duration, double speed, double stand_prob,
-                  double stand_max, const Eigen::Vector2d* attractor, Rng& rng) {
+Path WaypointPath(const Room& r, double duration, double speed, double stand_prob, double stand_max,
+                  const Eigen::Vector2d* attractor, Rng& rng) {
   Path path;
   Eigen::Vector2d cur = RandomWalkable(r, rng);
   double t = 0;
@@ -257,13 +260,13 @@ Path WaypointPath(const Room& r, double duration, double speed, double stand_pro
 }
 
 struct Agent {
-  int id = 0;         // ground-truth id (0 = robot)
-  int start = 0;      // first frame present
-  int length = 0;     // frames present
+  int id = 0;      // ground-truth id (0 = robot)
+  int start = 0;   // first frame present
+  int length = 0;  // frames present
   Path path;
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // group member offset (leader frame)
   double height = 1.75;
-  double phase = 0;   // gait phase
+  double phase = 0;  // gait phase
   int instance = -1;
 };
 
@@ -296,7 +299,7 @@ std::vector<int> PersonFrames(const std::vector<int>& group_of, int groups, int 
 }
 
 Eigen::Affine3f PersonPose(const Agent& a, const Path& leader, double s, double speed,
-                             Eigen::Vector2d* ground) {
+                           Eigen::Vector2d* ground) {
   Eigen::Vector2d dir;
   bool moving = false;
   Eigen::Vector2d p = leader.At(s, &dir, &moving);
@@ -394,8 +397,10 @@ InlidaSequenceStats GenerateSequence(const InlidaOptions& o, const InlidaSequenc
   LidarScene scene;
   const float H = static_cast<float>(room.height);
   const Eigen::Vector2f lo = room.area.lo.cast<float>(), hi = room.area.hi.cast<float>();
-  scene.AddStaticMesh(MakeBox({lo.x() - 0.2f, lo.y() - 0.2f, -0.2f}, {hi.x() + 0.2f, hi.y() + 0.2f, 0.f}));
-  scene.AddStaticMesh(MakeBox({lo.x() - 0.2f, lo.y() - 0.2f, H}, {hi.x() + 0.2f, hi.y() + 0.2f, H + 0.2f}));
+  scene.AddStaticMesh(
+      MakeBox({lo.x() - 0.2f, lo.y() - 0.2f, -0.2f}, {hi.x() + 0.2f, hi.y() + 0.2f, 0.f}));
+  scene.AddStaticMesh(
+      MakeBox({lo.x() - 0.2f, lo.y() - 0.2f, H}, {hi.x() + 0.2f, hi.y() + 0.2f, H + 0.2f}));
   scene.AddStaticMesh(MakeBox({lo.x() - 0.2f, lo.y() - 0.2f, 0.f}, {lo.x(), hi.y() + 0.2f, H}));
   scene.AddStaticMesh(MakeBox({hi.x(), lo.y() - 0.2f, 0.f}, {hi.x() + 0.2f, hi.y() + 0.2f, H}));
   scene.AddStaticMesh(MakeBox({lo.x(), lo.y() - 0.2f, 0.f}, {hi.x(), lo.y(), H}));
@@ -408,7 +413,8 @@ InlidaSequenceStats GenerateSequence(const InlidaOptions& o, const InlidaSequenc
   scene.Commit();
 
   Rigid3d T_world_sensor = Rigid3d::Identity();
-  T_world_sensor.translation() = Eigen::Vector3d(room.sensor_xy.x(), room.sensor_xy.y(), o.sensor_height);
+  T_world_sensor.translation() =
+      Eigen::Vector3d(room.sensor_xy.x(), room.sensor_xy.y(), o.sensor_height);
   const Rigid3d T_sensor_world = T_world_sensor.inverse();
 
   const std::string seq_dir = (fs::path(out_dir) / StrCat("sequence_", spec.id)).string();
@@ -465,15 +471,19 @@ InlidaSequenceStats GenerateSequence(const InlidaOptions& o, const InlidaSequenc
       const double c = std::fmod(time, cycle);
       double w = 0;
       if (spec.paths != InlidaPaths::kSimple) {
-        if (c < 10) w = 0;
-        else if (c < 10 + leg) w = (c - 10) / leg;
-        else if (c < 20 + leg) w = 1;
-        else w = 1 - (c - 20 - leg) / leg;
+        if (c < 10)
+          w = 0;
+        else if (c < 10 + leg)
+          w = (c - 10) / leg;
+        else if (c < 20 + leg)
+          w = 1;
+        else
+          w = 1 - (c - 20 - leg) / leg;
       }
       robot_xy = room.robot_a + w * (room.robot_b - room.robot_a);
       Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
-      T.translation() = Eigen::Vector3f(static_cast<float>(robot_xy.x()),
-                                        static_cast<float>(robot_xy.y()), 0.f);
+      T.translation() =
+          Eigen::Vector3f(static_cast<float>(robot_xy.x()), static_cast<float>(robot_xy.y()), 0.f);
       scene.SetInstance(robot_instance, T, true);
     }
     scene.Update();
@@ -508,8 +518,9 @@ InlidaSequenceStats GenerateSequence(const InlidaOptions& o, const InlidaSequenc
                       time, id, g.x(), g.y(), c.x(), c.y(), c.z(), mn[inst].x(), mn[inst].y(),
                       mn[inst].z(), mx[inst].x(), mx[inst].y(), mx[inst].z(), cnt[inst]);
       } else {
-        std::snprintf(buf, sizeof(buf), "%d,%.4f,%d,%.4f,%.4f,nan,nan,nan,nan,nan,nan,nan,nan,nan,0\n",
-                      f, time, id, g.x(), g.y());
+        std::snprintf(buf, sizeof(buf),
+                      "%d,%.4f,%d,%.4f,%.4f,nan,nan,nan,nan,nan,nan,nan,nan,nan,0\n", f, time, id,
+                      g.x(), g.y());
       }
       gt << buf;
     };
@@ -573,7 +584,8 @@ InlidaSummary GenerateInlida(const InlidaOptions& o, const std::string& out_dir)
     summary.sequences[i] = GenerateSequence(o, o.sequences[i], mr.mesh, out_dir);
   });
   std::ostringstream csv;
-  csv << "sequence,images,people,robot,elapsed_s,avg_people_per_frame,avg_people_visible,location\n";
+  csv << "sequence,images,people,robot,elapsed_s,avg_people_per_frame,avg_people_visible,"
+         "location\n";
   for (const auto& s : summary.sequences) {
     char buf[256];
     std::snprintf(buf, sizeof(buf), "%d,%d,%d,%s,%.2f,%.4f,%.4f,%s\n", s.id, s.frames, s.people,
@@ -582,12 +594,13 @@ InlidaSummary GenerateInlida(const InlidaOptions& o, const std::string& out_dir)
     csv << buf;
   }
   WriteFileAtomic((fs::path(out_dir) / "statistics.csv").string(), csv.str());
-  WriteFileAtomic((fs::path(out_dir) / "README.txt").string(),
-                  "SIMULATED data in the spirit of InLiDa (thesis 7.2.1.1, Table 7.1); not the real\n"
-                  "dataset. Velodyne VLP-16 model (16 rings, -15..+15 deg, 0.2 deg azimuth) ray cast\n"
-                  "with Embree; people are the CGAL man.off mesh scaled and moved along paths with a\n"
-                  "rigid walking motion; the robot is a cylinder (ground-truth id 0).\n"
-                  "Generated by `hribench data inlida`; see sequence_*/sequence.json.\n");
+  WriteFileAtomic(
+      (fs::path(out_dir) / "README.txt").string(),
+      "SIMULATED data in the spirit of InLiDa (thesis 7.2.1.1, Table 7.1); not the real\n"
+      "dataset. Velodyne VLP-16 model (16 rings, -15..+15 deg, 0.2 deg azimuth) ray cast\n"
+      "with Embree; people are the CGAL man.off mesh scaled and moved along paths with a\n"
+      "rigid walking motion; the robot is a cylinder (ground-truth id 0).\n"
+      "Generated by `hribench data inlida`; see sequence_*/sequence.json.\n");
   return summary;
 }
 
@@ -608,7 +621,8 @@ InlidaSequence ReadInlidaSequence(const std::string& sequence_dir) {
   InlidaSequence s;
   s.dir = sequence_dir;
   const std::string jp = (fs::path(sequence_dir) / "sequence.json").string();
-  if (!FileExists(jp)) throw Error(StrCat(jp, ": missing (expected an InLiDa-layout sequence folder)"));
+  if (!FileExists(jp))
+    throw Error(StrCat(jp, ": missing (expected an InLiDa-layout sequence folder)"));
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(ReadFile(jp));
@@ -635,7 +649,8 @@ InlidaSequence ReadInlidaSequence(const std::string& sequence_dir) {
   get("background_frames", &s.background_frames);
   std::vector<double> T;
   get("T_world_sensor", &T);
-  if (T.size() != 16) throw Error(StrCat(jp, ": field 'T_world_sensor': expected 16 numbers (4x4 row-major)"));
+  if (T.size() != 16)
+    throw Error(StrCat(jp, ": field 'T_world_sensor': expected 16 numbers (4x4 row-major)"));
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) s.T_world_sensor(r, c) = T[4 * r + c];
   if (s.frames < 1) throw Error(StrCat(jp, ": field 'frames': expected >= 1"));

@@ -30,7 +30,7 @@ namespace hribench::synth {
 enum class InlidaLocation { kCorridor, kHall };
 enum class InlidaPaths { kSimple, kComplex, kGroups };
 const char* InlidaLocationName(InlidaLocation l);  // "corridor", "hall"
-const char* InlidaPathsName(InlidaPaths p);         // "simple", "complex", "groups"
+const char* InlidaPathsName(InlidaPaths p);        // "simple", "complex", "groups"
 
 struct InlidaSequenceSpec {
   int id = 1;                         // sequence number, 1..6 in Table 7.1
@@ -49,20 +49,20 @@ struct InlidaSequenceSpec {
 std::vector<InlidaSequenceSpec> InlidaTable71();
 
 struct InlidaOptions {
-  std::string person_mesh_path;          // man.off (CGAL demo data, data/meshes)
+  std::string person_mesh_path;  // man.off (CGAL demo data, data/meshes)
   std::vector<InlidaSequenceSpec> sequences = InlidaTable71();
   // Frames per sequence are capped at this (0 = Table 7.1's); the elapsed time is scaled with the
   // frames so the rate stays Table 7.1's, and person-frames follow the average (small profile).
   int max_frames = 0;
   double background_seconds = 20.0;  // thesis 7.2.1.1: a 20 s sub-sequence without moving agents
   Vlp16Options lidar;
-  double sensor_height = 1.0;        // m above the floor (tripod)
-  double person_height_min = 1.60;   // m
-  double person_height_max = 1.90;   // m
-  double walk_speed_min = 0.7;       // m/s
-  double walk_speed_max = 1.4;       // m/s
+  double sensor_height = 1.0;       // m above the floor (tripod)
+  double person_height_min = 1.60;  // m
+  double person_height_max = 1.90;  // m
+  double walk_speed_min = 0.7;      // m/s
+  double walk_speed_max = 1.4;      // m/s
   uint64_t seed = 1;
-  int threads = 1;                   // sequences generated in parallel; output does not depend on it
+  int threads = 1;  // sequences generated in parallel; output does not depend on it
   std::string Check() const;
 };
 
@@ -70,10 +70,10 @@ struct InlidaSequenceStats {
   int id = 0, frames = 0, people = 0;
   bool robot = false;
   double elapsed_s = 0, rate_hz = 0;
-  double avg_people_present = 0;   // people (not the robot) present per frame
-  double avg_people_visible = 0;   // of those, with >= 1 lidar return
-  double mean_points = 0;          // returns per frame
-  double scan_ms = 0;              // mean wall time of instance update + scan per frame
+  double avg_people_present = 0;  // people (not the robot) present per frame
+  double avg_people_visible = 0;  // of those, with >= 1 lidar return
+  double mean_points = 0;         // returns per frame
+  double scan_ms = 0;             // mean wall time of instance update + scan per frame
   std::string location;
 };
 struct InlidaSummary {
@@ -86,9 +86,9 @@ InlidaSummary GenerateInlida(const InlidaOptions& options, const std::string& ou
 // --- reading the layout back (the experiment's loader) ---------------------------------------
 struct InlidaGtObject {
   int frame = 0;
-  int id = 0;                       // 0 = robot, >= 1 people
-  Eigen::Vector2d ground;           // true ground position (world, m)
-  Eigen::Vector3d centroid;         // centroid of the returns (NaN without returns)
+  int id = 0;                // 0 = robot, >= 1 people
+  Eigen::Vector2d ground;    // true ground position (world, m)
+  Eigen::Vector3d centroid;  // centroid of the returns (NaN without returns)
   int num_points = 0;
 };
 struct InlidaSequence {

@@ -14,9 +14,11 @@ std::string Vlp16Options::Check() const {
   if (!(max_elevation_deg >= min_elevation_deg) || std::abs(min_elevation_deg) >= 90 ||
       std::abs(max_elevation_deg) >= 90)
     return "elevations: expected -90 < min_elevation_deg <= max_elevation_deg < 90";
-  if (!(azimuth_step_deg > 0 && azimuth_step_deg <= 360)) return "azimuth_step_deg: expected (0, 360]";
+  if (!(azimuth_step_deg > 0 && azimuth_step_deg <= 360))
+    return "azimuth_step_deg: expected (0, 360]";
   if (!(rate_hz > 0)) return "rate_hz: expected > 0";
-  if (!(min_range >= 0 && max_range > min_range)) return "ranges: expected 0 <= min_range < max_range";
+  if (!(min_range >= 0 && max_range > min_range))
+    return "ranges: expected 0 <= min_range < max_range";
   if (!(range_noise_sigma >= 0)) return "range_noise_sigma: expected >= 0";
   if (!(dropout >= 0 && dropout < 1)) return "dropout: expected in [0, 1)";
   return "";
@@ -32,9 +34,8 @@ RTCScene NewMeshScene(RTCDevice device, const Mesh& mesh) {
   rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
   rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                         RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                         mesh.vertices.size()));
+  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertices.size()));
   for (size_t i = 0; i < mesh.vertices.size(); ++i)
     for (int k = 0; k < 3; ++k) vb[3 * i + k] = mesh.vertices[i][k];
   auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
@@ -169,9 +170,10 @@ LidarScan LidarScene::Scan(const Vlp16Options& o, const Rigid3d& T_world_sensor,
   std::vector<Eigen::Vector3d> ring_dirs(o.rings);
   std::vector<double> cos_e(o.rings), sin_e(o.rings);
   for (int r = 0; r < o.rings; ++r) {
-    const double e = o.rings == 1 ? o.min_elevation_deg
-                                  : o.min_elevation_deg + r * (o.max_elevation_deg -
-                                                               o.min_elevation_deg) / (o.rings - 1);
+    const double e =
+        o.rings == 1
+            ? o.min_elevation_deg
+            : o.min_elevation_deg + r * (o.max_elevation_deg - o.min_elevation_deg) / (o.rings - 1);
     cos_e[r] = std::cos(e * deg);
     sin_e[r] = std::sin(e * deg);
   }
@@ -213,9 +215,8 @@ LidarScan LidarScene::Scan(const Vlp16Options& o, const Rigid3d& T_world_sensor,
       scan.points.push_back((d_s * range).cast<float>());
       scan.ring.push_back(static_cast<uint8_t>(r));
       const unsigned inst = rh.hit.instID[0];
-      scan.label.push_back(inst == RTC_INVALID_GEOMETRY_ID || inst == 0
-                               ? -1
-                               : static_cast<int32_t>(inst) - 1);
+      scan.label.push_back(
+          inst == RTC_INVALID_GEOMETRY_ID || inst == 0 ? -1 : static_cast<int32_t>(inst) - 1);
       scan.azimuth_deg.push_back(static_cast<float>(az));
     }
   }

@@ -38,8 +38,8 @@ struct Vlp16Options {
 // One revolution. Points are in the sensor frame, ordered by azimuth then ring (like the packets).
 struct LidarScan {
   std::vector<Eigen::Vector3f> points;
-  std::vector<uint8_t> ring;     // ring index per point
-  std::vector<int32_t> label;    // instance index of the agent hit, -1 for static geometry
+  std::vector<uint8_t> ring;   // ring index per point
+  std::vector<int32_t> label;  // instance index of the agent hit, -1 for static geometry
   std::vector<float> azimuth_deg;
 };
 

@@ -9,8 +9,8 @@ using namespace hribench::synth;
 namespace {
 // A closed 10 x 8 x 3 m room (inside faces seen from the inside: boxes as walls).
 void AddRoom(LidarScene& s) {
-  s.AddStaticMesh(MakeBox({-5.1f, -4.1f, -0.1f}, {5.1f, 4.1f, 0.0f}));   // floor
-  s.AddStaticMesh(MakeBox({-5.1f, -4.1f, 3.0f}, {5.1f, 4.1f, 3.1f}));    // ceiling
+  s.AddStaticMesh(MakeBox({-5.1f, -4.1f, -0.1f}, {5.1f, 4.1f, 0.0f}));  // floor
+  s.AddStaticMesh(MakeBox({-5.1f, -4.1f, 3.0f}, {5.1f, 4.1f, 3.1f}));   // ceiling
   s.AddStaticMesh(MakeBox({5.0f, -4.1f, 0.0f}, {5.1f, 4.1f, 3.0f}));
   s.AddStaticMesh(MakeBox({-5.1f, -4.1f, 0.0f}, {-5.0f, 4.1f, 3.0f}));
   s.AddStaticMesh(MakeBox({-5.1f, 4.0f, 0.0f}, {5.1f, 4.1f, 3.0f}));

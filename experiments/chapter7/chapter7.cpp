@@ -118,7 +118,8 @@ class Chapter7 : public Experiment {
         "nn: the thesis's nearest-neighbour tracker; kalman: CV Kalman + Hungarian baseline",
         pp::TrackerKindNames());
     add("params.clustering", ParamType::kEnum, Value("ground2d"), {}, {},
-        "ground2d: the thesis's ground-plane clustering; 3d: the ablation", pp::ClusteringModeNames());
+        "ground2d: the thesis's ground-plane clustering; 3d: the ablation",
+        pp::ClusteringModeNames());
     add("params.background_frames", ParamType::kInt, Value(10), 1, 100000,
         "agent-free scans that build the background model (the first N of background/)");
     add("params.detector.voxel_size", ParamType::kReal, Value(d.background.voxel_size), 0.01, 2.0,
@@ -131,8 +132,8 @@ class Chapter7 : public Experiment {
         "m, outlier neighbourhood radius");
     add("params.detector.outlier_min_neighbors", ParamType::kInt, Value(d.outlier_min_neighbors), 0,
         1000, "neighbours a foreground return needs to be kept");
-    add("params.detector.cluster_tolerance", ParamType::kReal, Value(d.cluster_tolerance), 0.01, 5.0,
-        "m, Euclidean clustering distance (thesis 7.2.1 step 2)");
+    add("params.detector.cluster_tolerance", ParamType::kReal, Value(d.cluster_tolerance), 0.01,
+        5.0, "m, Euclidean clustering distance (thesis 7.2.1 step 2)");
     add("params.detector.min_cluster_points", ParamType::kInt, Value(d.min_cluster_points), 1,
         1000000, "smallest cluster that is a detection");
     add("params.detector.max_cluster_points", ParamType::kInt, Value(d.max_cluster_points), 1,
@@ -145,8 +146,8 @@ class Chapter7 : public Experiment {
         "frames a nearest-neighbour track survives undetected");
     add("params.kalman.accel_sigma", ParamType::kReal, Value(k.accel_sigma), 0.001, 100.0,
         "m/s^2, CV model white-noise acceleration");
-    add("params.kalman.measurement_sigma", ParamType::kReal, Value(k.measurement_sigma), 0.001, 10.0,
-        "m, centroid noise");
+    add("params.kalman.measurement_sigma", ParamType::kReal, Value(k.measurement_sigma), 0.001,
+        10.0, "m, centroid noise");
     add("params.kalman.gate", ParamType::kReal, Value(k.gate), 0.01, 10.0,
         "m, predicted-to-detection gate");
     add("params.kalman.min_hits", ParamType::kInt, Value(k.min_hits), 1, 100, "hits for birth");
@@ -217,8 +218,8 @@ class Chapter7 : public Experiment {
     });
     const json dj = json::parse(art.data);
     for (const auto& f : dj.at("failed"))
-      ctx.Log(StrCat("frame ", f.at("frame").get<int>(), " skipped: ",
-                     f.at("error").get<std::string>()));
+      ctx.Log(StrCat("frame ", f.at("frame").get<int>(),
+                     " skipped: ", f.at("error").get<std::string>()));
 
     // --- tracking.
     const pp::TrackerKind kind = pp::ParseTrackerKind(ctx.Str("params.tracker"));
@@ -354,10 +355,13 @@ AggregateOutput Chapter7::Aggregate(const std::vector<JobOutcome>& jobs) const {
                      "excluded); visible: of those, with at least one return. Thesis columns from "
                      "Table 7.1.");
   t71.thesis_reference = "table_7_1_inlida_statistics";
-  t71.columns = {{"sequence", "Sequence", 0, ""},       {"images", "# Images", 0, ""},
+  t71.columns = {{"sequence", "Sequence", 0, ""},
+                 {"images", "# Images", 0, ""},
                  {"images_thesis", "# Images (thesis)", 0, ""},
-                 {"people", "# People", 0, ""},         {"people_thesis", "# People (thesis)", 0, ""},
-                 {"robot", "Robot", 0, ""},             {"elapsed_s", "Elapsed", 2, "s"},
+                 {"people", "# People", 0, ""},
+                 {"people_thesis", "# People (thesis)", 0, ""},
+                 {"robot", "Robot", 0, ""},
+                 {"elapsed_s", "Elapsed", 2, "s"},
                  {"elapsed_thesis_s", "Elapsed (thesis)", 2, "s"},
                  {"avg_people", "Avg. people per frame", 3, ""},
                  {"avg_people_thesis", "Avg. people (thesis)", 2, ""},
@@ -386,28 +390,42 @@ AggregateOutput Chapter7::Aggregate(const std::vector<JobOutcome>& jobs) const {
                      "(similarity 1 - d / hota_zero_distance); matches within "
                      "params.eval.max_distance on the ground plane. The thesis reports no "
                      "tracking metrics for InLiDa.");
-  acc.columns = {{"sequence", "Seq.", 0, ""},          {"paths", "Paths", 0, ""},
-                 {"tracker", "Tracker", 0, ""},        {"clustering", "Clustering", 0, ""},
-                 {"mota", "MOTA", 4, ""},              {"motp_m", "MOTP", 4, "m"},
-                 {"idf1", "IDF1", 4, ""},              {"hota", "HOTA", 4, ""},
-                 {"deta", "DetA", 4, ""},              {"assa", "AssA", 4, ""},
+  acc.columns = {{"sequence", "Seq.", 0, ""},
+                 {"paths", "Paths", 0, ""},
+                 {"tracker", "Tracker", 0, ""},
+                 {"clustering", "Clustering", 0, ""},
+                 {"mota", "MOTA", 4, ""},
+                 {"motp_m", "MOTP", 4, "m"},
+                 {"idf1", "IDF1", 4, ""},
+                 {"hota", "HOTA", 4, ""},
+                 {"deta", "DetA", 4, ""},
+                 {"assa", "AssA", 4, ""},
                  {"det_precision", "Det. precision", 4, ""},
-                 {"det_recall", "Det. recall", 4, ""}, {"fp", "FP", 0, ""},
-                 {"fn", "FN", 0, ""},                  {"idsw", "IDSW", 0, ""},
-                 {"gt", "GT", 0, ""},                  {"corrupt_frames", "Corrupt frames", 0, ""},
+                 {"det_recall", "Det. recall", 4, ""},
+                 {"fp", "FP", 0, ""},
+                 {"fn", "FN", 0, ""},
+                 {"idsw", "IDSW", 0, ""},
+                 {"gt", "GT", 0, ""},
+                 {"corrupt_frames", "Corrupt frames", 0, ""},
                  {"status", "Status", 0, ""}};
   Table tim;
   tim.name = "table_7_timing";
   tim.timing = true;
-  tim.title = "Per-frame time of the pipeline stages (ms) and its ratio to the 100 ms VLP-16 period "
-              "(SIMULATED sequences; measured on this machine)";
-  tim.notes = "read: PCD read + transform (not part of the pipeline); pipeline = background + "
-              "outliers + clustering + tracking; realtime_factor = 100 ms / pipeline.";
-  tim.columns = {{"sequence", "Seq.", 0, ""},        {"tracker", "Tracker", 0, ""},
-                 {"clustering", "Clustering", 0, ""}, {"read_ms", "Read", 3, "ms"},
+  tim.title =
+      "Per-frame time of the pipeline stages (ms) and its ratio to the 100 ms VLP-16 period "
+      "(SIMULATED sequences; measured on this machine)";
+  tim.notes =
+      "read: PCD read + transform (not part of the pipeline); pipeline = background + "
+      "outliers + clustering + tracking; realtime_factor = 100 ms / pipeline.";
+  tim.columns = {{"sequence", "Seq.", 0, ""},
+                 {"tracker", "Tracker", 0, ""},
+                 {"clustering", "Clustering", 0, ""},
+                 {"read_ms", "Read", 3, "ms"},
                  {"background_ms", "Background", 3, "ms"},
-                 {"outliers_ms", "Outliers", 3, "ms"}, {"clustering_ms", "Clustering", 3, "ms"},
-                 {"tracking_ms", "Tracking", 4, "ms"}, {"pipeline_ms", "Pipeline", 3, "ms"},
+                 {"outliers_ms", "Outliers", 3, "ms"},
+                 {"clustering_ms", "Clustering", 3, "ms"},
+                 {"tracking_ms", "Tracking", 4, "ms"},
+                 {"pipeline_ms", "Pipeline", 3, "ms"},
                  {"realtime_factor", "x real time", 1, ""}};
   // (sequence, clustering) -> tracker -> result
   std::map<std::pair<int, std::string>, std::map<std::string, json>> grid;
@@ -434,8 +452,8 @@ AggregateOutput Chapter7::Aggregate(const std::vector<JobOutcome>& jobs) const {
                 Cell(r.at("idsw").get<int64_t>()), Cell(r.at("gt").get<int64_t>()),
                 Cell(r.at("corrupt_frames").get<int64_t>()), Cell("ok")});
     const json& tm = r.at("timing_ms");
-    const double pipe = Num(tm, "background") + Num(tm, "outliers") + Num(tm, "clustering") +
-                        Num(tm, "tracking");
+    const double pipe =
+        Num(tm, "background") + Num(tm, "outliers") + Num(tm, "clustering") + Num(tm, "tracking");
     tim.AddRow({Cell(seq), Cell(tr), Cell(cl), Cell(Num(tm, "read")), Cell(Num(tm, "background")),
                 Cell(Num(tm, "outliers")), Cell(Num(tm, "clustering")), Cell(Num(tm, "tracking")),
                 Cell(pipe), Cell(pipe > 0 ? 100.0 / pipe : std::nan(""))});
@@ -461,8 +479,9 @@ AggregateOutput Chapter7::Aggregate(const std::vector<JobOutcome>& jobs) const {
           "Table 7.1: ", frames_ok, " of ", n, " sequences have the thesis's frame count",
           frames_ok < n ? " (a profile that caps the frames, e.g. small, keeps the rate instead)"
                         : "",
-          ", ", people_ok, " of ", n, " its people count; largest |avg people per frame - thesis| = ",
-          FormatReal(worst, 3), " (target <= 0.05)."));
+          ", ", people_ok, " of ", n,
+          " its people count; largest |avg people per frame - thesis| = ", FormatReal(worst, 3),
+          " (target <= 0.05)."));
   }
   for (const std::string cl : {"ground2d", "3d"}) {
     for (const std::string tr : {"nn", "kalman"}) {
@@ -476,22 +495,22 @@ AggregateOutput Chapter7::Aggregate(const std::vector<JobOutcome>& jobs) const {
           if (m[a].second > m[b].second) ++concordant;  // earlier sequence easier
           if (m[a].second < m[b].second) ++discordant;
         }
-      const double tau = static_cast<double>(concordant - discordant) /
-                         std::max(1, concordant + discordant);
-      out.findings.push_back(StrCat(
-          "**\"Sequences in ascending order of difficulty\"** (", tr, ", ", cl,
-          "): Kendall tau between sequence order and decreasing MOTA = ", FormatReal(tau, 3),
-          " (1 = strictly harder with each sequence); ",
-          tau > 0.5 ? "holds" : "does not clearly hold", " on the simulated sequences."));
+      const double tau =
+          static_cast<double>(concordant - discordant) / std::max(1, concordant + discordant);
+      out.findings.push_back(
+          StrCat("**\"Sequences in ascending order of difficulty\"** (", tr, ", ", cl,
+                 "): Kendall tau between sequence order and decreasing MOTA = ", FormatReal(tau, 3),
+                 " (1 = strictly harder with each sequence); ",
+                 tau > 0.5 ? "holds" : "does not clearly hold", " on the simulated sequences."));
     }
   }
   for (const auto& [key, v] : grid) {
     if (!(key.first == 4 || key.first == 6) || key.second != "ground2d") continue;
     if (!v.count("nn") || !v.count("kalman")) continue;
     out.findings.push_back(StrCat("Group sequence ", key.first, " (ground2d): IDF1 Kalman ",
-                                  FormatReal(Num(v.at("kalman"), "idf1"), 3), " vs nearest neighbour ",
-                                  FormatReal(Num(v.at("nn"), "idf1"), 3), "; MOTA ",
-                                  FormatReal(Num(v.at("kalman"), "mota"), 3), " vs ",
+                                  FormatReal(Num(v.at("kalman"), "idf1"), 3),
+                                  " vs nearest neighbour ", FormatReal(Num(v.at("nn"), "idf1"), 3),
+                                  "; MOTA ", FormatReal(Num(v.at("kalman"), "mota"), 3), " vs ",
                                   FormatReal(Num(v.at("nn"), "mota"), 3), "."));
   }
   {
@@ -508,9 +527,35 @@ AggregateOutput Chapter7::Aggregate(const std::vector<JobOutcome>& jobs) const {
     if (n > 0)
       out.findings.push_back(StrCat(
           "**\"Projecting to the ground avoids clusters split by the beam separation\"**: mean "
-          "MOTA of the nearest-neighbour tracker over ", n, " sequences, ground-plane clustering ",
-          FormatReal(m2 / n, 3), " vs 3D clustering ", FormatReal(m3 / n, 3), "; ",
-          m2 > m3 ? "holds" : "does not hold", " on the simulated sequences."));
+          "MOTA of the nearest-neighbour tracker over ",
+          n, " sequences, ground-plane clustering ", FormatReal(m2 / n, 3), " vs 3D clustering ",
+          FormatReal(m3 / n, 3), "; ", m2 > m3 ? "holds" : "does not hold",
+          " on the simulated sequences."));
+  }
+  {
+    // Timing targets (measured, so like the timing table not byte-identical): the whole pipeline
+    // within 10 ms per frame (>= 10x real time at 10 Hz), and Kalman vs nearest-neighbour cost.
+    double worst = 0, nn_ms = 0, kf_ms = 0;
+    int nn_n = 0, kf_n = 0;
+    for (const auto& [key, v] : grid)
+      for (const auto& [tr, r] : v) {
+        const json& tm = r.at("timing_ms");
+        worst = std::max(worst, Num(tm, "background") + Num(tm, "outliers") +
+                                    Num(tm, "clustering") + Num(tm, "tracking"));
+        (tr == "nn" ? nn_ms : kf_ms) += Num(tm, "tracking");
+        ++(tr == "nn" ? nn_n : kf_n);
+      }
+    if (!grid.empty())
+      out.findings.push_back(StrCat(
+          "Timing (this machine, one core per job): slowest job's pipeline ", FormatReal(worst, 2),
+          " ms per frame = ", FormatReal(worst > 0 ? 100.0 / worst : 0.0, 1),
+          "x real time at 10 Hz (target <= 10 ms, >= 10x)",
+          nn_n && kf_n && nn_ms > 0
+              ? StrCat("; Kalman tracking costs ", FormatReal((kf_ms / kf_n) / (nn_ms / nn_n), 1),
+                       "x the nearest-neighbour tracker's (", FormatReal(kf_ms / kf_n * 1000, 1),
+                       " vs ", FormatReal(nn_ms / nn_n * 1000, 1), " us per frame)")
+              : std::string(),
+          "."));
   }
   if (failed) out.findings.push_back(StrCat(failed, " job(s) failed; see the run log."));
 

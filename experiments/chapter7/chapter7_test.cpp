@@ -85,8 +85,9 @@ TEST_CASE("chapter7 end to end on simulated InLiDa-like sequences") {
   const std::string bad = data + "/sequence_1/frames/000010.pcd";
   const std::string bytes = ReadFile(bad);
   WriteFileAtomic(bad, bytes.substr(0, bytes.size() / 3));
-  r = testing::RunHribench("run " + cfg + common + " tracker=nn clustering=ground2d --quiet --cache " +
-                           tmp.path + "/c3 --out " + tmp.path + "/run3");
+  r = testing::RunHribench("run " + cfg + common +
+                           " tracker=nn clustering=ground2d --quiet --cache " + tmp.path +
+                           "/c3 --out " + tmp.path + "/run3");
   REQUIRE(r.code == 0);
   const std::string acc3 = ReadFile(tmp.path + "/run3/tables/table_7_tracking_accuracy.csv");
   CHECK(CsvCell(acc3, "1,simple,nn,ground2d", "corrupt_frames") == "1");

@@ -55,7 +55,8 @@ std::vector<ParamSpec> InlidaSpecs() {
   Value::List seqs;
   for (int i = 1; i <= 6; ++i) seqs.push_back(i);
   std::vector<ParamSpec> s;
-  s.push_back(Str("meshes_dir", "data/meshes", "folder of the CGAL meshes (scripts/fetch-meshes.sh)"));
+  s.push_back(
+      Str("meshes_dir", "data/meshes", "folder of the CGAL meshes (scripts/fetch-meshes.sh)"));
   s.push_back(Str("person_mesh", "man", "person mesh file stem in meshes_dir (.off or .ply)"));
   s.push_back(Str("out", "data/inlida", "output folder (--out overrides)"));
   ParamSpec sq;
@@ -203,8 +204,9 @@ void LidarBench(BenchContext& ctx) {
   ctx.Report("frames_per_second", 1000.0 / (update_ms[reps / 2] + scan_ms[reps / 2]), "fps");
 }
 
-HRIBENCH_REGISTER(RegisterBench(
-    {"lidar", "VLP-16 simulator: per-frame instance update + 16x1800 scan (issue 17)", LidarBench}));
+HRIBENCH_REGISTER(
+    RegisterBench({"lidar", "VLP-16 simulator: per-frame instance update + 16x1800 scan (issue 17)",
+                   LidarBench}));
 
 }  // namespace
 }  // namespace hribench::exp
