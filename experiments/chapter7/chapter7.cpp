@@ -501,7 +501,10 @@ AggregateOutput Chapter7::Aggregate(const std::vector<JobOutcome>& jobs) const {
           StrCat("**\"Sequences in ascending order of difficulty\"** (", tr, ", ", cl,
                  "): Kendall tau between sequence order and decreasing MOTA = ", FormatReal(tau, 3),
                  " (1 = strictly harder with each sequence); ",
-                 tau > 0.5 ? "holds" : "does not clearly hold", " on the simulated sequences."));
+                 tau > 0.5 ? "holds" : "does not clearly hold",
+                 " on the simulated sequences (whose paths follow the thesis's descriptions, so "
+                 "this checks the simulator as much as the trackers; it says nothing about the "
+                 "real InLiDa)."));
     }
   }
   for (const auto& [key, v] : grid) {
