@@ -298,14 +298,17 @@ std::vector<int> PersonFrames(const std::vector<int>& group_of, int groups, int 
   return out;
 }
 
-Eigen::Affine3f PersonPose(const Agent& a, const Path& leader, double s, double speed,
-                           Eigen::Vector2d* ground) {
+Eigen::Affine3f PersonPose(const Room& room, const Agent& a, const Path& leader, double s,
+                           double speed, Eigen::Vector2d* ground) {
   Eigen::Vector2d dir;
   bool moving = false;
   Eigen::Vector2d p = leader.At(s, &dir, &moving);
   dir.normalize();
   const Eigen::Vector2d side(-dir.y(), dir.x());
   p += a.offset.x() * dir + a.offset.y() * side;
+  // Group members beside the leader stay inside the walls (clamped: continuous in time).
+  p = p.cwiseMax(room.area.lo + Eigen::Vector2d::Constant(0.35))
+          .cwiseMin(room.area.hi - Eigen::Vector2d::Constant(0.35));
   *ground = p;
   const double yaw = std::atan2(dir.y(), dir.x());
   // Rigid walking motion: vertical bob at twice the step frequency and a small yaw sway.
@@ -387,9 +390,10 @@ InlidaSequenceStats GenerateSequence(const InlidaOptions& o, const InlidaSequenc
     a.length = frames_of[i];
     a.start = group_start[g];
     const int m = member_index[g]++;
-    // Members side by side, 0.6 m apart, the third slightly behind.
+    // Members side by side, 1.0 m between centres (the scaled man.off is ~0.4 x height wide,
+    // so bodies do not overlap), the third 0.9 m behind and to the other side.
     a.offset = m == 0 ? Eigen::Vector2d(0, 0)
-                      : (m == 1 ? Eigen::Vector2d(0.0, 0.6) : Eigen::Vector2d(-0.5, -0.6));
+                      : (m == 1 ? Eigen::Vector2d(0.0, 1.0) : Eigen::Vector2d(-0.9, -0.6));
     a.height = rng.Uniform(o.person_height_min, o.person_height_max);
     a.phase = rng.Uniform(0, 2 * M_PI);
   }
@@ -457,9 +461,9 @@ InlidaSequenceStats GenerateSequence(const InlidaOptions& o, const InlidaSequenc
       const bool on = f >= a.start && f < a.start + a.length;
       const int g = group_of[i];
       const double s = (f - group_start[g]) * period;
-      scene.SetInstance(a.instance,
-                        PersonPose(a, group_path[g], std::max(0.0, s), group_speed[g], &ground[i]),
-                        on);
+      scene.SetInstance(
+          a.instance,
+          PersonPose(room, a, group_path[g], std::max(0.0, s), group_speed[g], &ground[i]), on);
       if (on) agent_of_instance[a.instance] = static_cast<int>(i);
     }
     Eigen::Vector2d robot_xy = room.robot_a;
