@@ -14,8 +14,8 @@ HRIBENCH := $(BUILD)/hribench
 SUFFIX := $(if $(filter default,$(PROFILE)),,-$(PROFILE))
 
 .PHONY: compare-real-scans all setup build test reproduce reproduce-chapter3 reproduce-chapter5 \
-        reproduce-chapter6 reproduce-chapter8 check bench golden \
-        data-chapter3 data-chapter5 data-chapter6 fuzz clean format
+        reproduce-chapter6 reproduce-chapter7 reproduce-chapter8 check bench golden \
+        data-chapter3 data-chapter5 data-chapter6 data-chapter7 fuzz clean format
 
 all: build
 
@@ -36,6 +36,11 @@ test: build
 data-chapter5: build
 	@if [ -f configs/datasets/tombari$(SUFFIX).yaml ]; then \
 	  $(HRIBENCH) data tombari --config configs/datasets/tombari$(SUFFIX).yaml; fi
+
+# Chapter 7: SIMULATED InLiDa-like VLP-16 sequences (the real InLiDa is not available).
+data-chapter7: build
+	@if [ -f configs/datasets/inlida$(SUFFIX).yaml ]; then \
+	  $(HRIBENCH) data inlida --config configs/datasets/inlida$(SUFFIX).yaml; fi
 
 data-chapter3: build
 	@if [ -f configs/datasets/imageclef2012-synth$(SUFFIX).yaml ]; then \
@@ -94,7 +99,11 @@ reproduce-chapter8: data-chapter5
 	@if [ -n "$(STANFORD)" ]; then $(HRIBENCH) run configs/chapter8-stanford.yaml \
 	  dataset.root=$(STANFORD) --jobs $(JOBS); fi
 
-reproduce: reproduce-chapter3 reproduce-chapter5 reproduce-chapter6 reproduce-chapter8
+reproduce-chapter7: data-chapter7
+	$(call run_chapter,chapter7)
+
+reproduce: reproduce-chapter3 reproduce-chapter5 reproduce-chapter6 reproduce-chapter7 \
+           reproduce-chapter8
 
 # check: every golden folder results/golden/<config>/ is compared with a fresh small-profile run.
 check:

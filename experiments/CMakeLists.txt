@@ -29,3 +29,7 @@ foreach(t ${exp_tests})
   add_dependencies(${tn} hribench)
 endforeach()
 add_subdirectory(chapter6)
+
+# Chapters in their own folders (each an OBJECT library linked into hribench, so its
+# registrations are linked in).
+add_subdirectory(chapter7)

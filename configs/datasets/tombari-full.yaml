@@ -9,3 +9,6 @@ random_views:
   scenes: 40
   views_per_scene: 3
 previews: 12
+# Surface samples of about 1 mm like the default profile (the full meshes' mr is finer than the
+# decimated ones', so 0.45 of it would be about 0.6 mm); not yet run at this setting.
+model_sample_spacing_mr: 0.8
