@@ -24,9 +24,9 @@
 // byte-identical reruns); a stage's time is the time of its original computation.
 #include <algorithm>
 #include <cctype>
-#include <filesystem>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <set>
@@ -34,11 +34,11 @@
 #include <vector>
 
 #include "core/cloud/benchmark.h"
-#include "core/cloud/kdtree.h"
 #include "core/cloud/io.h"
+#include "core/cloud/kdtree.h"
 #include "core/eval/matching.h"
-#include "core/eval/sanity.h"
 #include "core/eval/repeatability.h"
+#include "core/eval/sanity.h"
 #include "core/features3d/pcl_descriptors.h"
 #include "core/features3d/sbp.h"
 #include "core/features3d/voxel_index.h"
@@ -60,9 +60,8 @@ namespace k3 = hribench::keypoints3d;
 using json = nlohmann::json;
 using Eigen::Vector3f;
 
-const std::vector<std::string> kMethods = {"det_sbp",   "det_sbp_frame", "det_iss",
-                                           "det_harris", "desc_sbp",     "desc_shot",
-                                           "desc_fpfh",  "desc_si"};
+const std::vector<std::string> kMethods = {"det_sbp",  "det_sbp_frame", "det_iss",   "det_harris",
+                                           "desc_sbp", "desc_shot",     "desc_fpfh", "desc_si"};
 
 // ---- byte serialisation of stage artifacts ------------------------------------------------------
 class Writer {
@@ -278,8 +277,10 @@ std::vector<int> StagePclKeypoints(JobContext& ctx, const Cloud& c, const std::s
     iss.gamma_21 = ctx.Real("params.iss.gamma_21");
     iss.gamma_32 = ctx.Real("params.iss.gamma_32");
     iss.min_neighbours = static_cast<int>(ctx.Int("params.iss.min_neighbours"));
-    p = {{"salient", Value(iss.salient_radius)}, {"nonmax", Value(iss.non_max_radius)},
-         {"g21", Value(iss.gamma_21)}, {"g32", Value(iss.gamma_32)},
+    p = {{"salient", Value(iss.salient_radius)},
+         {"nonmax", Value(iss.non_max_radius)},
+         {"g21", Value(iss.gamma_21)},
+         {"g32", Value(iss.gamma_32)},
          {"min_nb", Value(iss.min_neighbours)}};
   } else {
     const bool follow = ctx.Bool("params.harris.follow_scale");
@@ -360,13 +361,13 @@ json StageSanity(JobContext& ctx, const cloud::BenchmarkDataset& ds, size_t si,
     const int m = inst.model_index;
     if ((*model_hash)[m].empty()) (*model_hash)[m] = CloudHash(ds.models[m].mesh.vertices);
     spec.input_hashes.push_back((*model_hash)[m]);
-    spec.input_hashes.push_back(StrCat(ds.models[m].mesh.faces.size(), " ",
-                                       ds.models[m].normals.size(), " ",
-                                       ds.models[m].viewpoint.transpose(), " ",
-                                       cloud::FormatXf(inst.T_scene_model)));
+    spec.input_hashes.push_back(
+        StrCat(ds.models[m].mesh.faces.size(), " ", ds.models[m].normals.size(), " ",
+               ds.models[m].viewpoint.transpose(), " ", cloud::FormatXf(inst.T_scene_model)));
   }
   const Artifact a = ctx.Stage(spec, [&] {
-    const std::vector<Vector3f> sn = StageNormals(ctx, SceneCloud(scene, scene_hash), normal_radius);
+    const std::vector<Vector3f> sn =
+        StageNormals(ctx, SceneCloud(scene, scene_hash), normal_radius);
     json rows = json::array();
     for (const auto& inst : scene.instances) {
       const auto& model = ds.models[inst.model_index];
@@ -555,9 +556,10 @@ json Chapter5::RunJob(JobContext& ctx) const {
   const cloud::BenchmarkDataset ds = LoadDataset(ctx, &noise);
   ctx.Log(ds.Summary());
   for (const auto& sc : ds.scenes) {
-    std::string line = StrCat("scene ", sc.name, " noise ", sc.noise_mr, ": ", sc.cloud.size(),
-                              " points;");
-    for (const auto& inst : sc.instances) line += StrCat(" ", inst.model, " overlap ", inst.overlap);
+    std::string line =
+        StrCat("scene ", sc.name, " noise ", sc.noise_mr, ": ", sc.cloud.size(), " points;");
+    for (const auto& inst : sc.instances)
+      line += StrCat(" ", inst.model, " overlap ", inst.overlap);
     ctx.Log(line);
   }
   const double mr = ds.mesh_resolution;
@@ -614,7 +616,8 @@ json Chapter5::RunDetector(JobContext& ctx, const cloud::BenchmarkDataset& ds,
   const k3::SelectionRule main_rule = parse("params.sbp.rule", ctx.Str("params.sbp.rule"));
   std::vector<k3::SelectionRule> rules;
   if (method == "det_sbp")
-    for (const auto& r : ctx.StrList("params.sbp.rules")) rules.push_back(parse("params.sbp.rules", r));
+    for (const auto& r : ctx.StrList("params.sbp.rules"))
+      rules.push_back(parse("params.sbp.rules", r));
   eval::RepeatabilityOptions ro;
   ro.mesh_resolution = mr;
   ro.visibility_radius_mr = ctx.Real("params.eval.visibility_mr");
@@ -629,10 +632,10 @@ json Chapter5::RunDetector(JobContext& ctx, const cloud::BenchmarkDataset& ds,
   auto detect = [&](const Cloud& c) {
     Detected d;
     if (method == "det_sbp" || method == "det_sbp_frame") {
-      d.cand = StageCandidates(ctx, c,
-                               method == "det_sbp" ? k3::SbpDetectorVariant::kGrid
-                                                   : k3::SbpDetectorVariant::kFrame,
-                               R, min_nb, &d.seconds);
+      d.cand = StageCandidates(
+          ctx, c,
+          method == "det_sbp" ? k3::SbpDetectorVariant::kGrid : k3::SbpDetectorVariant::kFrame, R,
+          min_nb, &d.seconds);
       d.kp = k3::SelectSbpKeypoints(d.cand, main_rule);
     } else {
       d.kp = StagePclKeypoints(ctx, c, method, mr, scale, &d.seconds);
@@ -645,8 +648,7 @@ json Chapter5::RunDetector(JobContext& ctx, const cloud::BenchmarkDataset& ds,
   auto model = [&](int m) -> const Detected& {
     if (!model_det[m]) {
       model_hash[m] = CloudHash(ds.models[m].mesh.vertices);
-      model_det[m] = std::make_unique<Detected>(
-          detect(ModelCloud(ds.models[m], model_hash[m])));
+      model_det[m] = std::make_unique<Detected>(detect(ModelCloud(ds.models[m], model_hash[m])));
     }
     return *model_det[m];
   };
@@ -702,9 +704,9 @@ json Chapter5::RunDetector(JobContext& ctx, const cloud::BenchmarkDataset& ds,
         ++pairs_rel;
       }
       for (size_t k = 0; k < rules.size(); ++k) {
-        const auto rk = eval::ComputeRepeatability(
-            Gather(mv, model_rule_kp[inst.model_index][k]), scene_tree, scene_rule_kp[k],
-            inst.T_scene_model, ro);
+        const auto rk =
+            eval::ComputeRepeatability(Gather(mv, model_rule_kp[inst.model_index][k]), scene_tree,
+                                       scene_rule_kp[k], inst.T_scene_model, ro);
         rule_rabs[k] += rk.absolute();
         if (std::isfinite(rk.relative())) {
           rule_rrel[k] += rk.relative();
@@ -762,13 +764,15 @@ json Chapter5::RunDescriptor(JobContext& ctx, const cloud::BenchmarkDataset& ds,
   size_t n_sep = 0;
   Rng sep_rng(DeriveSeed(seed, "separation"));
   double seconds = 0;
-  int length = method == "desc_sbp" ? 64 : f3::PclDescriptorLength(f3::ParsePclDescriptorType(method.substr(5)));
+  int length = method == "desc_sbp"
+                   ? 64
+                   : f3::PclDescriptorLength(f3::ParsePclDescriptorType(method.substr(5)));
 
   // Pass 1: per scene, the sampled scene points and their ground-truth (instance, model vertex);
   // per model, the union of the vertices any scene needs.
   struct Sample {
-    std::vector<int> scene_idx;             // sampled scene points, sorted
-    std::vector<std::pair<int, int>> gt;    // their (instance, model vertex)
+    std::vector<int> scene_idx;           // sampled scene points, sorted
+    std::vector<std::pair<int, int>> gt;  // their (instance, model vertex)
   };
   std::vector<Sample> samples(ds.scenes.size());
   std::vector<std::vector<int>> model_need(ds.models.size());
@@ -797,8 +801,8 @@ json Chapter5::RunDescriptor(JobContext& ctx, const cloud::BenchmarkDataset& ds,
       float best_d = static_cast<float>(eps * eps);
       for (size_t k = 0; k < scene.instances.size(); ++k) {
         float d2 = 0;
-        const int v = model_tree[scene.instances[k].model_index]->Nearest(T_model_scene[k] * sp[i],
-                                                                           &d2);
+        const int v =
+            model_tree[scene.instances[k].model_index]->Nearest(T_model_scene[k] * sp[i], &d2);
         if (v >= 0 && d2 <= best_d) {
           best_d = d2;
           best_inst = static_cast<int>(k);
@@ -917,7 +921,8 @@ json Chapter5::RunDescriptor(JobContext& ctx, const cloud::BenchmarkDataset& ds,
       }
     }
   }
-  const eval::PrCurve curve = eval::PrecisionRecall(records, correspondences, eval::DefaultTaus(50));
+  const eval::PrCurve curve =
+      eval::PrecisionRecall(records, correspondences, eval::DefaultTaus(50));
   json out;
   out["kind"] = "descriptor";
   out["correspondences"] = correspondences;
@@ -925,8 +930,8 @@ json Chapter5::RunDescriptor(JobContext& ctx, const cloud::BenchmarkDataset& ds,
   out["auc"] = curve.auc;
   out["length"] = length;
   out["type"] = method == "desc_sbp" ? "binary" : "real";
-  out["bytes"] = method == "desc_sbp" ? sizeof(uint64_t)
-                                      : static_cast<size_t>(length) * sizeof(float);
+  out["bytes"] =
+      method == "desc_sbp" ? sizeof(uint64_t) : static_cast<size_t>(length) * sizeof(float);
   out["tau"] = curve.tau;
   json prec = json::array();
   for (double p : curve.precision) prec.push_back(std::isfinite(p) ? json(p) : json(nullptr));
@@ -963,9 +968,10 @@ double J(const json& j, const char* k) {
 }
 std::string MethodLabel(const std::string& m) {
   static const std::map<std::string, std::string> names = {
-      {"det_sbp", "SBP"},       {"det_sbp_frame", "SBP (RF)"}, {"det_iss", "ISS"},
-      {"det_harris", "Harris3D"}, {"desc_sbp", "SBP"},        {"desc_shot", "SHOT"},
-      {"desc_fpfh", "FPFH"},    {"desc_si", "SI"}};
+      {"det_sbp", "SBP"},    {"det_sbp_frame", "SBP (RF)"},
+      {"det_iss", "ISS"},    {"det_harris", "Harris3D"},
+      {"desc_sbp", "SBP"},   {"desc_shot", "SHOT"},
+      {"desc_fpfh", "FPFH"}, {"desc_si", "SI"}};
   auto it = names.find(m);
   return it == names.end() ? m : it->second;
 }
@@ -990,9 +996,9 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
       ++failed;
       continue;
     }
-    const std::string key = StrCat(j.result["dataset"].get<std::string>(), "|",
-                                   J(j.result, "noise_mr"), "|", J(j.result, "scale"), "|",
-                                   j.result["method"].get<std::string>());
+    const std::string key =
+        StrCat(j.result["dataset"].get<std::string>(), "|", J(j.result, "noise_mr"), "|",
+               J(j.result, "scale"), "|", j.result["method"].get<std::string>());
     if (!seen.insert(key).second) continue;
     (j.result.value("kind", "") == "detector" ? det : desc).push_back(&j.result);
   }
@@ -1014,16 +1020,18 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   {
     Table sum;
     sum.name = "table_5_data_sanity";
-    sum.title = "Data sanity per dataset and noise level: does each scene agree with its models "
-                "placed by the ground truth?";
-    sum.notes = "Per (scene, model instance), before any detector or descriptor runs: median "
-                "distance of the scene points in the placed model's box to the nearest model "
-                "point (mr), over the points with a model point within 3 mr (the overlapping "
-                "part), overlap (model points with a scene point within 3 mr) and normal "
-                "agreement (scene vs rotated model normal, dot > 0, at correspondences within "
-                "1 mr; the normals the descriptors use). Flagged: median > 1 mr or agreement < "
-                "80%. normals: the rule that oriented them (faces; towards a PCD VIEWPOINT, the "
-                "Stanford scanner, dataset.layout.viewpoint, or the origin).";
+    sum.title =
+        "Data sanity per dataset and noise level: does each scene agree with its models "
+        "placed by the ground truth?";
+    sum.notes =
+        "Per (scene, model instance), before any detector or descriptor runs: median "
+        "distance of the scene points in the placed model's box to the nearest model "
+        "point (mr), over the points with a model point within 3 mr (the overlapping "
+        "part), overlap (model points with a scene point within 3 mr) and normal "
+        "agreement (scene vs rotated model normal, dot > 0, at correspondences within "
+        "1 mr; the normals the descriptors use). Flagged: median > 1 mr or agreement < "
+        "80%. normals: the rule that oriented them (faces; towards a PCD VIEWPOINT, the "
+        "Stanford scanner, dataset.layout.viewpoint, or the origin).";
     sum.columns = {{"dataset", "dataset", 0, ""},
                    {"noise_mr", "noise", 2, "mr"},
                    {"instances", "instances", 0, ""},
@@ -1039,10 +1047,13 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
     bad.name = "table_5_data_sanity_flagged";
     bad.title = "Data sanity: flagged instances (first 40 per dataset)";
     bad.notes = "Instances that failed the data sanity check, with the reason.";
-    bad.columns = {{"dataset", "dataset", 0, ""},         {"noise_mr", "noise", 2, "mr"},
-                   {"scene", "scene", 0, ""},             {"model", "model", 0, ""},
+    bad.columns = {{"dataset", "dataset", 0, ""},
+                   {"noise_mr", "noise", 2, "mr"},
+                   {"scene", "scene", 0, ""},
+                   {"model", "model", 0, ""},
                    {"median_distance_mr", "median distance", 3, "mr"},
-                   {"overlap", "overlap", 3, ""},         {"normal_agreement", "normal agreement", 3, ""},
+                   {"overlap", "overlap", 3, ""},
+                   {"normal_agreement", "normal agreement", 3, ""},
                    {"reason", "reason", 0, ""}};
     std::set<std::string> done;
     auto median = [](std::vector<double> v) {
@@ -1073,7 +1084,8 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
         }
         const size_t n = (*r)["sanity"].size();
         sum.AddRow({d, J(*r, "noise_mr"), static_cast<int64_t>(n), static_cast<int64_t>(flagged),
-                    median(med), med.empty() ? std::nan("") : *std::max_element(med.begin(), med.end()),
+                    median(med),
+                    med.empty() ? std::nan("") : *std::max_element(med.begin(), med.end()),
                     median(ov), median(agr),
                     agr.empty() ? std::nan("") : *std::min_element(agr.begin(), agr.end()),
                     r->value("normal_orientation", ""), r->value("resolution_used", "")});
@@ -1102,10 +1114,10 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
     for (const auto& d : ds_names) {
       const auto it = sanity_by_dataset.find(d);
       if (it == sanity_by_dataset.end() || it->second.first == 0) continue;
-      const double frac = static_cast<double>(it->second.first) /
-                          static_cast<double>(it->second.second);
-      const std::string what = StrCat(d, ": ", it->second.first, " of ", it->second.second,
-                                      " instances flagged");
+      const double frac =
+          static_cast<double>(it->second.first) / static_cast<double>(it->second.second);
+      const std::string what =
+          StrCat(d, ": ", it->second.first, " of ", it->second.second, " instances flagged");
       if (frac >= kSanityGate)
         gate += (gate.empty() ? "" : "; ") + what;
       else if (caveat)
@@ -1118,14 +1130,19 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   Table rep;
   rep.name = "table_5_repeatability";
   rep.title = "Keypoint repeatability (Eq. 5.7-5.8) by dataset, noise, scale and detector";
-  rep.notes = "rabs = mean repeatable keypoints per model-scene pair; rrel = mean over pairs with "
-              "visible keypoints; visibility and eps radii in mr as recorded; SBP = variant (b) "
-              "with the rule shown.";
-  rep.columns = {{"dataset", "dataset", 0, ""},   {"noise_mr", "noise", 2, "mr"},
-                 {"scale", "scale", 1, "mr"},     {"method", "detector", 0, ""},
-                 {"rule", "rule", 0, ""},         {"pairs", "pairs", 0, ""},
+  rep.notes =
+      "rabs = mean repeatable keypoints per model-scene pair; rrel = mean over pairs with "
+      "visible keypoints; visibility and eps radii in mr as recorded; SBP = variant (b) "
+      "with the rule shown.";
+  rep.columns = {{"dataset", "dataset", 0, ""},
+                 {"noise_mr", "noise", 2, "mr"},
+                 {"scale", "scale", 1, "mr"},
+                 {"method", "detector", 0, ""},
+                 {"rule", "rule", 0, ""},
+                 {"pairs", "pairs", 0, ""},
                  {"scene_keypoints", "scene keypoints", 1, ""},
-                 {"rabs", "r_abs", 2, ""},        {"rrel", "r_rel", 4, ""}};
+                 {"rabs", "r_abs", 2, ""},
+                 {"rrel", "r_rel", 4, ""}};
   for (const auto* r : det) {
     const std::string m = (*r)["method"];
     rep.AddRow({(*r)["dataset"].get<std::string>(), J(*r, "noise_mr"), J(*r, "scale"),
@@ -1139,8 +1156,9 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   Table all;
   all.name = "table_5_1_all_configurations";
   all.title = "SBP selection rules: mean r_abs, r_rel, normalised values and rscore (Eq. 5.9)";
-  all.notes = "Normalisation (min-max) over all rules of a dataset; values averaged over the "
-              "dataset's noise levels and scales.";
+  all.notes =
+      "Normalisation (min-max) over all rules of a dataset; values averaged over the "
+      "dataset's noise levels and scales.";
   all.columns = {{"dataset", "dataset", 0, ""}, {"configuration", "rule", 0, ""},
                  {"rabs", "r_abs", 2, ""},      {"rrel", "r_rel", 4, ""},
                  {"n_abs", "n(r_abs)", 4, ""},  {"n_rel", "n(r_rel)", 4, ""},
@@ -1149,8 +1167,9 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   best.name = "table_5_1_best_selection";
   best.thesis_reference = "table_5_1_best_selection";
   best.title = "Best selection method and its score by dataset (Table 5.1)";
-  best.notes = "Best rule by rscore (Eq. 5.9) among the rules of params.sbp.rules, SBP detector "
-               "variant (b).";
+  best.notes =
+      "Best rule by rscore (Eq. 5.9) among the rules of params.sbp.rules, SBP detector "
+      "variant (b).";
   best.columns = {{"dataset", "Dataset", 0, ""},
                   {"best_configuration", "Best configuration", 0, ""},
                   {"rscore", "rscore", 6, ""}};
@@ -1201,7 +1220,8 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
     if (!pts.x.empty()) fig6.series.push_back(pts);
     if (bi >= 0) {
       best.AddRow({dname, order[bi], bs});
-      fig6.series.push_back({dname + " best (" + order[bi] + ")", {na[bi]}, {nr[bi]}, {}, "points"});
+      fig6.series.push_back(
+          {dname + " best (" + order[bi] + ")", {na[bi]}, {nr[bi]}, {}, "points"});
     }
   }
   if (!all.rows.empty()) out.tables.push_back(all);
@@ -1210,11 +1230,11 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
 
   // Fig. 5.5 (agreement of (b) with (a) by scale) and Fig. 5.3 (time of (a) vs cloud size).
   Plot fig5 = MakePlot("figure_5_5_relative_repeatability_b_vs_a",
-            "Relative repeatability of SBP without RF (b) against SBP with RF (a)", "scale (mr)",
-            "r_rel (b vs a)");
+                       "Relative repeatability of SBP without RF (b) against SBP with RF (a)",
+                       "scale (mr)", "r_rel (b vs a)");
   Plot fig3 = MakePlot("figure_5_3_detector_time_vs_cloud_size",
-            "SBP keypoint detection with RF at every point: time vs cloud size", "points",
-            "time (s)");
+                       "SBP keypoint detection with RF at every point: time vs cloud size",
+                       "points", "time (s)");
   for (const auto& dname : datasets) {
     std::map<double, std::pair<double, int>> by_scale;
     PlotSeries t3{dname, {}, {}, {}, "points"};
@@ -1243,12 +1263,13 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   // Figs. 5.7/5.9/5.10 (r_abs, r_rel by scale) and 5.8/5.11 (time per point), per dataset.
   for (const auto& dname : datasets) {
     const FigNums f = FiguresFor(dname);
-    Plot pa = MakePlot(StrCat("figure_", f.rep, "_rabs_", Slug(dname)), dname + ": absolute repeatability",
-            "scale (mr)", "r_abs");
-    Plot pr = MakePlot(StrCat("figure_", f.rep, "_rrel_", Slug(dname)), dname + ": relative repeatability",
-            "scale (mr)", "r_rel");
-    Plot pt = MakePlot(StrCat("figure_", f.det_time, "_detector_time_", Slug(dname)),
-            dname + ": detection time per input point", "scale (mr)", "time per point (us)");
+    Plot pa = MakePlot(StrCat("figure_", f.rep, "_rabs_", Slug(dname)),
+                       dname + ": absolute repeatability", "scale (mr)", "r_abs");
+    Plot pr = MakePlot(StrCat("figure_", f.rep, "_rrel_", Slug(dname)),
+                       dname + ": relative repeatability", "scale (mr)", "r_rel");
+    Plot pt =
+        MakePlot(StrCat("figure_", f.det_time, "_detector_time_", Slug(dname)),
+                 dname + ": detection time per input point", "scale (mr)", "time per point (us)");
     pt.logy = true;
     std::map<std::string, PlotSeries> sa, sr, st;
     for (const auto* r : det) {
@@ -1279,13 +1300,17 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   Table auc;
   auc.name = "table_5_matching_auc";
   auc.title = "Descriptor matching: area under the precision-recall curve";
-  auc.notes = "AUC = integral of precision d(recall) over the ratio threshold (Eq. 5.10-5.12); "
-              "invalid = scene keypoints whose descriptor was NaN or degenerate (counted as "
-              "correspondences, never matched).";
-  auc.columns = {{"dataset", "dataset", 0, ""}, {"noise_mr", "noise", 2, "mr"},
-                 {"scale", "scale", 1, "mr"},   {"method", "descriptor", 0, ""},
+  auc.notes =
+      "AUC = integral of precision d(recall) over the ratio threshold (Eq. 5.10-5.12); "
+      "invalid = scene keypoints whose descriptor was NaN or degenerate (counted as "
+      "correspondences, never matched).";
+  auc.columns = {{"dataset", "dataset", 0, ""},
+                 {"noise_mr", "noise", 2, "mr"},
+                 {"scale", "scale", 1, "mr"},
+                 {"method", "descriptor", 0, ""},
                  {"correspondences", "correspondences", 0, ""},
-                 {"invalid", "invalid", 0, ""}, {"auc", "AUC", 4, ""}};
+                 {"invalid", "invalid", 0, ""},
+                 {"auc", "AUC", 4, ""}};
   std::map<std::string, std::pair<int64_t, int64_t>> sizes;  // label -> (length, bytes)
   std::map<std::string, std::string> types;
   for (const auto* r : desc) {
@@ -1303,15 +1328,20 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   Table sep;
   sep.name = "table_5_descriptor_separation";
   sep.title = "Descriptor separation: distance to the ground-truth model point vs another one";
-  sep.notes = "Mean over the sampled scene points of the descriptor distance (Hamming bits for "
-              "SBP, L2 for the others) to the descriptor of the ground-truth model point and to "
-              "that of a random other reference point of the same instance; ratio = gt / other. "
-              "Full-model descriptors see surface that a 2.5D view does not, so on views the "
-              "ratio approaches 1 and every descriptor's AUC falls.";
-  sep.columns = {{"dataset", "dataset", 0, ""},       {"noise_mr", "noise", 2, "mr"},
-                 {"scale", "scale", 1, "mr"},         {"method", "descriptor", 0, ""},
-                 {"queries", "queries", 0, ""},       {"distance_to_gt", "d(gt)", 4, ""},
-                 {"distance_to_other", "d(other)", 4, ""}, {"ratio", "ratio", 3, ""}};
+  sep.notes =
+      "Mean over the sampled scene points of the descriptor distance (Hamming bits for "
+      "SBP, L2 for the others) to the descriptor of the ground-truth model point and to "
+      "that of a random other reference point of the same instance; ratio = gt / other. "
+      "Full-model descriptors see surface that a 2.5D view does not, so on views the "
+      "ratio approaches 1 and every descriptor's AUC falls.";
+  sep.columns = {{"dataset", "dataset", 0, ""},
+                 {"noise_mr", "noise", 2, "mr"},
+                 {"scale", "scale", 1, "mr"},
+                 {"method", "descriptor", 0, ""},
+                 {"queries", "queries", 0, ""},
+                 {"distance_to_gt", "d(gt)", 4, ""},
+                 {"distance_to_other", "d(other)", 4, ""},
+                 {"ratio", "ratio", 3, ""}};
   std::map<std::string, std::pair<double, int>> sep_by_dataset;  // dataset -> (sum ratio, n)
   for (const auto* r : desc) {
     if (!r->contains("separation_queries") || (*r)["separation_queries"].get<int64_t>() == 0)
@@ -1326,8 +1356,9 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   }
   if (!sep.rows.empty()) {
     out.tables.push_back(sep);
-    std::string line = "Descriptor separation (mean d(gt)/d(other) over descriptors, scales and "
-                       "noise levels; 1 = the ground truth is no closer than any model point):";
+    std::string line =
+        "Descriptor separation (mean d(gt)/d(other) over descriptors, scales and "
+        "noise levels; 1 = the ground truth is no closer than any model point):";
     for (const auto& [d, acc] : sep_by_dataset)
       line += StrCat(" ", d, " ", FormatReal(acc.first / acc.second, 3), ";");
     out.findings.push_back(line);
@@ -1337,10 +1368,13 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
     t52.name = "table_5_2_descriptor_sizes";
     t52.thesis_reference = "table_5_2_descriptor_sizes";
     t52.title = "Length and size in bytes of the descriptors (Table 5.2)";
-    t52.notes = "Measured from the stored types: SBP one uint64_t word (64 bins), the others "
-                "float arrays.";
-    t52.columns = {{"descriptor", "descriptor", 0, ""}, {"type", "type", 0, ""},
-                   {"length", "length", 0, ""},         {"bytes", "bytes", 0, ""}};
+    t52.notes =
+        "Measured from the stored types: SBP one uint64_t word (64 bins), the others "
+        "float arrays.";
+    t52.columns = {{"descriptor", "descriptor", 0, ""},
+                   {"type", "type", 0, ""},
+                   {"length", "length", 0, ""},
+                   {"bytes", "bytes", 0, ""}};
     for (const char* d : {"SBP", "FPFH", "SHOT", "SI"})
       if (sizes.count(d)) t52.AddRow({std::string(d), types[d], sizes[d].first, sizes[d].second});
     out.tables.push_back(t52);
@@ -1348,17 +1382,20 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   for (const auto& dname : datasets) {
     const FigNums f = FiguresFor(dname);
     Plot pp = MakePlot(StrCat("figure_", f.pr, "_precision_recall_", Slug(dname)),
-            dname + ": matching 1-precision vs recall", "1 - precision", "recall");
+                       dname + ": matching 1-precision vs recall", "1 - precision", "recall");
     Plot ptc = MakePlot(StrCat("figure_", f.desc_time, "_time_per_correspondence_", Slug(dname)),
-             dname + ": description + matching time per correspondence", "scale (mr)",
-             "time (ms)");
+                        dname + ": description + matching time per correspondence", "scale (mr)",
+                        "time (ms)");
     ptc.logy = true;
     std::map<std::string, PlotSeries> stc;
     for (const auto* r : desc) {
       if ((*r)["dataset"] != dname) continue;
       const std::string m = (*r)["method"];
       PlotSeries s{StrCat(MethodLabel(m), " s", J(*r, "scale"), " n", J(*r, "noise_mr")),
-                   {}, {}, {}, "lines"};
+                   {},
+                   {},
+                   {},
+                   "lines"};
       const auto& prec = (*r)["precision"];
       const auto& rec = (*r)["recall"];
       for (size_t i = 0; i < prec.size(); ++i) {
@@ -1395,14 +1432,14 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   const std::string det_gate = sanity_gate(det, &det_caveat);
   if (std::isfinite(rr_sbp) && std::isfinite(rr_iss) && std::isfinite(rr_har)) {
     const double lo = std::min(rr_iss, rr_har) - 0.1, hi = std::max(rr_iss, rr_har) + 0.1;
-    out.findings.push_back(StrCat(
-        "**\"SBP has similar relative repeatability to ISS and Harris3D\"**: ",
-        !det_gate.empty()             ? det_gate
-        : (rr_sbp >= lo && rr_sbp <= hi) ? "holds"
-        : (rr_sbp > hi ? "SBP is better" : "does not hold"),
-        " on our data (mean r_rel SBP ", FormatReal(rr_sbp, 3), ", ISS ", FormatReal(rr_iss, 3),
-        ", Harris3D ", FormatReal(rr_har, 3), "; similar = within 0.1 of the range)", det_caveat,
-        "."));
+    out.findings.push_back(
+        StrCat("**\"SBP has similar relative repeatability to ISS and Harris3D\"**: ",
+               !det_gate.empty()                ? det_gate
+               : (rr_sbp >= lo && rr_sbp <= hi) ? "holds"
+                                                : (rr_sbp > hi ? "SBP is better" : "does not hold"),
+               " on our data (mean r_rel SBP ", FormatReal(rr_sbp, 3), ", ISS ",
+               FormatReal(rr_iss, 3), ", Harris3D ", FormatReal(rr_har, 3),
+               "; similar = within 0.1 of the range)", det_caveat, "."));
     const double ra_sbp = mean_of(det, "det_sbp", "rabs"), ra_iss = mean_of(det, "det_iss", "rabs"),
                  ra_har = mean_of(det, "det_harris", "rabs");
     out.findings.push_back(StrCat("Mean r_abs (keypoints repeatable per pair): SBP ",
@@ -1439,13 +1476,13 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
                                                    : "does not hold (best: " + best_d + ")",
                                   " ", pr_scope, " (mean AUC ", list, ")", pr_caveat, "."));
     if (mean_auc.count("SBP") && mean_auc.count("SHOT") && mean_auc.count("FPFH"))
-      out.findings.push_back(StrCat(
-          "**\"SBP outperforms FPFH and SHOT\"** (precision-recall): ",
-          !pr_gate.empty() ? pr_gate
-          : mean_auc["SBP"] > mean_auc["SHOT"] && mean_auc["SBP"] > mean_auc["FPFH"]
-              ? "holds"
-              : "does not hold",
-          " ", pr_scope, pr_caveat, "."));
+      out.findings.push_back(
+          StrCat("**\"SBP outperforms FPFH and SHOT\"** (precision-recall): ",
+                 !pr_gate.empty() ? pr_gate
+                 : mean_auc["SBP"] > mean_auc["SHOT"] && mean_auc["SBP"] > mean_auc["FPFH"]
+                     ? "holds"
+                     : "does not hold",
+                 " ", pr_scope, pr_caveat, "."));
   }
   if (mean_time.count("SBP") && mean_time.size() >= 2) {
     bool faster = true;
@@ -1453,20 +1490,21 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
       if (d != "SBP" && t <= mean_time["SBP"]) faster = false;
     std::string list;
     for (const auto& [d, t] : mean_time) list += StrCat(list.empty() ? "" : ", ", d, " ", t, " ms");
-    out.findings.push_back(StrCat("**\"SBP is faster\"** (description + matching per "
-                                  "correspondence): ",
-                                  faster ? "holds" : "does not hold", " (", list, ")."));
+    out.findings.push_back(
+        StrCat("**\"SBP is faster\"** (description + matching per "
+               "correspondence): ",
+               faster ? "holds" : "does not hold", " (", list, ")."));
   }
   const double tp_sbp = mean_of(det, "det_sbp", "time_per_point_us"),
                tp_iss = mean_of(det, "det_iss", "time_per_point_us"),
                tp_har = mean_of(det, "det_harris", "time_per_point_us");
   if (std::isfinite(tp_sbp) && (std::isfinite(tp_iss) || std::isfinite(tp_har)))
-    out.findings.push_back(StrCat("**\"The SBP detector is faster than the real-valued "
-                                  "detectors\"**: ",
-                                  (!(tp_iss <= tp_sbp) && !(tp_har <= tp_sbp)) ? "holds"
-                                                                               : "does not hold",
-                                  " (time per input point: SBP ", tp_sbp, " us, ISS ", tp_iss,
-                                  " us, Harris3D ", tp_har, " us)."));
+    out.findings.push_back(
+        StrCat("**\"The SBP detector is faster than the real-valued "
+               "detectors\"**: ",
+               (!(tp_iss <= tp_sbp) && !(tp_har <= tp_sbp)) ? "holds" : "does not hold",
+               " (time per input point: SBP ", tp_sbp, " us, ISS ", tp_iss, " us, Harris3D ",
+               tp_har, " us)."));
   if (failed) out.findings.push_back(StrCat(failed, " job(s) failed; see the run log."));
   out.findings.insert(out.findings.begin(), sanity_warnings.begin(), sanity_warnings.end());
   return out;

@@ -98,12 +98,12 @@ int RunInspect(const DataCommandArgs& args) {
     const auto sn = normals(sc.cloud.points, sc.faces, sc.viewpoint, sc.cloud.normals);
     for (const auto& inst : sc.instances) {
       const auto& m = ds.models[inst.model_index];
-      rows[si].push_back({sc.name, inst.model,
-                          StrCat(cloud::NormalOrientationName(sc.normal_orientation), "/",
-                                 cloud::NormalOrientationName(m.normal_orientation)),
-                          eval::MeasureInstanceSanity(sc.cloud.points, sn, m.mesh.vertices,
-                                                      model_normals[inst.model_index],
-                                                      inst.T_scene_model, o)});
+      rows[si].push_back(
+          {sc.name, inst.model,
+           StrCat(cloud::NormalOrientationName(sc.normal_orientation), "/",
+                  cloud::NormalOrientationName(m.normal_orientation)),
+           eval::MeasureInstanceSanity(sc.cloud.points, sn, m.mesh.vertices,
+                                       model_normals[inst.model_index], inst.T_scene_model, o)});
     }
   });
   std::printf("%-32s %-24s %9s %8s %9s  %-28s %s\n", "scene", "model", "median_mr", "overlap",
@@ -117,10 +117,11 @@ int RunInspect(const DataCommandArgs& args) {
                   r.r.median_distance_mr, r.r.overlap, 100.0 * r.r.normal_agreement,
                   r.normals.c_str(), r.r.flagged ? ("FLAGGED: " + r.r.reason).c_str() : "ok");
     }
-  std::printf("data sanity: %zu instances, %zu flagged (median distance > %.3g mr or normal "
-              "agreement < %.0f%%); mr %.6g (%s); %.1f s\n",
-              n, flagged, o.max_median_mr, 100.0 * o.min_normal_agreement, ds.mesh_resolution,
-              ds.ResolutionUsed().c_str(), t.Seconds());
+  std::printf(
+      "data sanity: %zu instances, %zu flagged (median distance > %.3g mr or normal "
+      "agreement < %.0f%%); mr %.6g (%s); %.1f s\n",
+      n, flagged, o.max_median_mr, 100.0 * o.min_normal_agreement, ds.mesh_resolution,
+      ds.ResolutionUsed().c_str(), t.Seconds());
   if (flagged) {
     std::fprintf(stderr,
                  "WARNING: %zu of %zu instances failed the data sanity check: SHOT, FPFH and Spin "

@@ -10,9 +10,9 @@
 #include "tests/test_util.h"
 
 using namespace hribench;
+using Catch::Contains;
 using hribench::testing::RunHribench;
 using hribench::testing::TempDir;
-using Catch::Contains;
 
 namespace {
 void WriteStanfordYaml(const std::string& path) {
@@ -46,8 +46,8 @@ TEST_CASE("data inspect: Stanford scans pass; a wrong viewpoint is flagged") {
       recon.faces.emplace_back(a + 1, a + n + 1, a + n);
     }
   cloud::WritePly(d.path + "/recon.ply", recon);
-  const std::string vs_model =
-      "data inspect --config " + d.path + "/s.yaml " + d.path + " dataset.layout.reconstruction=recon.ply";
+  const std::string vs_model = "data inspect --config " + d.path + "/s.yaml " + d.path +
+                               " dataset.layout.reconstruction=recon.ply";
   const auto good = RunHribench(vs_model);
   INFO(good.out);
   CHECK(good.code == 0);

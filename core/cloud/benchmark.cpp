@@ -361,8 +361,8 @@ std::string BenchmarkDataset::Summary() const {
     inst += s.instances.size();
   }
   return StrCat(name, ": ", models.size(), " models, ", scenes.size(), " scenes, ", inst,
-                " instances, ", pts, " scene points, mr ", mesh_resolution, " (",
-                ResolutionUsed(), ")");
+                " instances, ", pts, " scene points, mr ", mesh_resolution, " (", ResolutionUsed(),
+                ")");
 }
 
 std::string BenchmarkDataset::ResolutionUsed() const {

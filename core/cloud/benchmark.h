@@ -118,12 +118,12 @@ struct StanfordLayout {
 
 // How a cloud's normals are oriented (issue 12), as the report names it.
 enum class NormalOrientation {
-  kFaces,          // like the mesh's area-weighted face normals (meshes keep their orientation)
-  kFileNormals,    // like the normals the file carries (PLY nx/ny/nz, PCD normal_x..z)
-  kPcdViewpoint,   // towards the VIEWPOINT of the PCD header
-  kStanfordScan,   // towards the scanner of a Stanford range image (StanfordScanViewpoint)
+  kFaces,            // like the mesh's area-weighted face normals (meshes keep their orientation)
+  kFileNormals,      // like the normals the file carries (PLY nx/ny/nz, PCD normal_x..z)
+  kPcdViewpoint,     // towards the VIEWPOINT of the PCD header
+  kStanfordScan,     // towards the scanner of a Stanford range image (StanfordScanViewpoint)
   kLayoutViewpoint,  // towards dataset.layout.viewpoint
-  kOrigin,         // towards the origin (a view in camera frame; the default for other clouds)
+  kOrigin,           // towards the origin (a view in camera frame; the default for other clouds)
 };
 const char* NormalOrientationName(NormalOrientation o);  // "faces", "pcd_viewpoint", ...
 

@@ -715,8 +715,7 @@ MeshReadResult ReadMesh(const std::string& path) {
     m.viewpoint = c.viewpoint;
     return m;
   }
-  throw Error(
-      StrCat(path, ": unknown mesh extension '", ext, "', expected .off, .ply or .pcd"));
+  throw Error(StrCat(path, ": unknown mesh extension '", ext, "', expected .off, .ply or .pcd"));
 }
 
 CloudReadResult ReadCloud(const std::string& path) {

@@ -153,8 +153,8 @@ BenchmarkDataset LoadStanfordBenchmark(const BenchmarkLayout& L) {
     s.path = (dir / e.file).lexically_normal().string();
     s.name = fs::path(e.file).stem().string();
     if (!FileExists(s.path))
-      throw Error(StrCat(conf_path.string(), ":", e.line, ": bmesh file '", s.path,
-                         "' does not exist"));
+      throw Error(
+          StrCat(conf_path.string(), ":", e.line, ": bmesh file '", s.path, "' does not exist"));
     CloudReadResult c = ReadCloud(s.path);
     for (const auto& p : c.cloud.points)
       if (p.allFinite()) s.points.push_back(p);
@@ -190,8 +190,7 @@ BenchmarkDataset LoadStanfordBenchmark(const BenchmarkLayout& L) {
   if (!S.reconstruction.empty()) {
     // Scan-vs-model: every scan is a scene of the reconstruction (common frame).
     const std::string file = (fs::path(L.root) / S.reconstruction).lexically_normal().string();
-    if (!FileExists(file))
-      throw Error(StrCat(F, "reconstruction: '", file, "' does not exist"));
+    if (!FileExists(file)) throw Error(StrCat(F, "reconstruction: '", file, "' does not exist"));
     MeshReadResult r = ReadMesh(file);
     BenchmarkModel m;
     m.name = fs::path(file).stem().string();

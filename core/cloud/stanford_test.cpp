@@ -47,8 +47,7 @@ TEST_CASE("ParseStanfordConf names the line and what was expected") {
                     Contains("zero norm"));
   CHECK_THROWS_WITH(ParseStanfordConf("\nscan a.ply 1 2 3 0 0 0 1\n", "s.conf"),
                     Contains("s.conf:2: unknown keyword 'scan'"));
-  CHECK_THROWS_WITH(ParseStanfordConf("camera 0 0 0 0 0 0 1\n", "s.conf"),
-                    Contains("no 'bmesh"));
+  CHECK_THROWS_WITH(ParseStanfordConf("camera 0 0 0 0 0 0 1\n", "s.conf"), Contains("no 'bmesh"));
 }
 
 namespace {

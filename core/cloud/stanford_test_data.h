@@ -28,8 +28,8 @@ inline StanfordScanEntry StanfordTestPose(int k) {
   e.file = StrCat("scan_", k * 12, ".ply");
   e.t = Eigen::Vector3d(0.001 * k, -0.002 * k, 0.0005 * k);
   // T_common_scan.linear() = R(q)^T: choose R(q)^T = rotation by +angle about x.
-  const Eigen::Matrix3d Rt = Eigen::AngleAxisd(k * 12.0 * M_PI / 180.0, Eigen::Vector3d::UnitX())
-                                 .toRotationMatrix();
+  const Eigen::Matrix3d Rt =
+      Eigen::AngleAxisd(k * 12.0 * M_PI / 180.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
   e.q = Eigen::Quaterniond(Eigen::Matrix3d(Rt.transpose()));
   return e;
 }
@@ -54,11 +54,12 @@ inline void WriteStanfordTestData(const std::string& dir, double spacing = 0.001
         grid += StrCat("1 ", pts.size(), "\n");
         pts.push_back((T_scan_common * p).cast<float>());
       }
-    std::string ply = StrCat("ply\nformat ascii 1.0\nobj_info is_cyberware_data 1\nobj_info num_cols ",
-                             n, "\nobj_info num_rows ", n, "\nelement vertex ", pts.size(),
-                             "\nproperty float x\nproperty float y\nproperty float z\n"
-                             "element range_grid ", n * n,
-                             "\nproperty list uchar int vertex_indices\nend_header\n");
+    std::string ply =
+        StrCat("ply\nformat ascii 1.0\nobj_info is_cyberware_data 1\nobj_info num_cols ", n,
+               "\nobj_info num_rows ", n, "\nelement vertex ", pts.size(),
+               "\nproperty float x\nproperty float y\nproperty float z\n"
+               "element range_grid ",
+               n * n, "\nproperty list uchar int vertex_indices\nend_header\n");
     for (const auto& p : pts) ply += StrCat(p.x(), " ", p.y(), " ", p.z(), "\n");
     ply += grid;
     WriteFileAtomic(dir + "/" + e.file, ply);

@@ -23,8 +23,7 @@ InstanceSanity MeasureInstanceSanity(const std::vector<Eigen::Vector3f>& scene_p
                                      const std::vector<Eigen::Vector3f>& scene_normals,
                                      const std::vector<Eigen::Vector3f>& model_points,
                                      const std::vector<Eigen::Vector3f>& model_normals,
-                                     const Rigid3d& T_scene_model,
-                                     const InstanceSanityOptions& o) {
+                                     const Rigid3d& T_scene_model, const InstanceSanityOptions& o) {
   const std::string err = o.Check();
   if (!err.empty()) throw Error("instance sanity: " + err);
   HRIBENCH_CHECK(scene_normals.empty() || scene_normals.size() == scene_points.size());
@@ -81,8 +80,7 @@ InstanceSanity MeasureInstanceSanity(const std::vector<Eigen::Vector3f>& scene_p
     out.median_distance_mr = dist[mid];
   }
   if (out.correspondences > 0)
-    out.normal_agreement =
-        static_cast<double>(agree) / static_cast<double>(out.correspondences);
+    out.normal_agreement = static_cast<double>(agree) / static_cast<double>(out.correspondences);
 
   // Model side: overlap.
   const size_t nm = std::min(o.max_samples, placed.size());

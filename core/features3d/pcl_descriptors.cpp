@@ -12,8 +12,8 @@
 
 #include <cmath>
 
-#include "core/util/error.h"
 #include "core/features3d/pcl_convert.h"
+#include "core/util/error.h"
 
 namespace hribench::features3d {
 
@@ -47,11 +47,11 @@ RealDescriptors Collect(const pcl::PointCloud<Point>& out, int length,
 }
 
 // Runs a PCL feature estimator that takes points, normals and a radius on the keypoint indices.
-template <typename Signature, typename Estimator, typename CloudPtr, typename IndicesPtr, typename NormalsPtr,
-          typename TreePtr, typename GetFn>
+template <typename Signature, typename Estimator, typename CloudPtr, typename IndicesPtr,
+          typename NormalsPtr, typename TreePtr, typename GetFn>
 RealDescriptors RunEstimator(Estimator& est, const CloudPtr& cloud, const IndicesPtr& indices,
-                             const NormalsPtr& nrm, const TreePtr& tree, double radius,
-                             int length, const std::vector<Eigen::Vector3f>& normals,
+                             const NormalsPtr& nrm, const TreePtr& tree, double radius, int length,
+                             const std::vector<Eigen::Vector3f>& normals,
                              const std::vector<int>& keypoints, GetFn get) {
   est.setInputCloud(cloud);
   est.setIndices(indices);
@@ -68,9 +68,12 @@ RealDescriptors RunEstimator(Estimator& est, const CloudPtr& cloud, const Indice
 
 const char* PclDescriptorName(PclDescriptorType t) {
   switch (t) {
-    case PclDescriptorType::kShot: return "shot";
-    case PclDescriptorType::kFpfh: return "fpfh";
-    case PclDescriptorType::kSpinImage: return "si";
+    case PclDescriptorType::kShot:
+      return "shot";
+    case PclDescriptorType::kFpfh:
+      return "fpfh";
+    case PclDescriptorType::kSpinImage:
+      return "si";
   }
   return "?";
 }
@@ -84,9 +87,12 @@ PclDescriptorType ParsePclDescriptorType(const std::string& name) {
 
 int PclDescriptorLength(PclDescriptorType t) {
   switch (t) {
-    case PclDescriptorType::kShot: return 352;
-    case PclDescriptorType::kFpfh: return 33;
-    case PclDescriptorType::kSpinImage: return 153;
+    case PclDescriptorType::kShot:
+      return 352;
+    case PclDescriptorType::kFpfh:
+      return 33;
+    case PclDescriptorType::kSpinImage:
+      return 153;
   }
   return 0;
 }
@@ -99,8 +105,7 @@ std::string PclDescriptorOptions::Check() const {
     return StrCat("PclDescriptorOptions.si_support_angle_cos: expected in [-1, 1], got ",
                   si_support_angle_cos);
   if (si_min_neighbours < 0)
-    return StrCat("PclDescriptorOptions.si_min_neighbours: expected >= 0, got ",
-                  si_min_neighbours);
+    return StrCat("PclDescriptorOptions.si_min_neighbours: expected >= 0, got ", si_min_neighbours);
   return "";
 }
 
@@ -187,8 +192,8 @@ RealDescriptors ComputePclDescriptors(const std::vector<Eigen::Vector3f>& points
   indices->reserve(keypoints.size());
   for (int k : keypoints) {
     if (k < 0 || static_cast<size_t>(k) >= points.size())
-      throw Error(StrCat("ComputePclDescriptors: keypoint index ", k, " outside [0, ",
-                         points.size(), ")"));
+      throw Error(
+          StrCat("ComputePclDescriptors: keypoint index ", k, " outside [0, ", points.size(), ")"));
     indices->push_back(k);
   }
   auto cloud = pcl_convert::ToPclXyz(points);
@@ -198,7 +203,8 @@ RealDescriptors ComputePclDescriptors(const std::vector<Eigen::Vector3f>& points
     case PclDescriptorType::kShot: {
       pcl::SHOTEstimation<pcl::PointXYZ, pcl::Normal, pcl::SHOT352> est;
       return RunEstimator<pcl::SHOT352>(est, cloud, indices, nrm, tree, options.radius, length,
-                                         normals, keypoints, [](const pcl::SHOT352& s) { return s.descriptor; });
+                                        normals, keypoints,
+                                        [](const pcl::SHOT352& s) { return s.descriptor; });
     }
     case PclDescriptorType::kFpfh: {
       pcl::FPFHEstimation<pcl::PointXYZ, pcl::Normal, pcl::FPFHSignature33> est;
@@ -217,7 +223,8 @@ RealDescriptors ComputePclDescriptors(const std::vector<Eigen::Vector3f>& points
       pcl::PointCloud<SpinImage153> out;
       est.compute(out);
       HRIBENCH_CHECK(out.size() == keypoints.size());
-      return Collect(out, length, normals, keypoints, [](const SpinImage153& s) { return s.histogram; });
+      return Collect(out, length, normals, keypoints,
+                     [](const SpinImage153& s) { return s.histogram; });
     }
   }
   HRIBENCH_CHECK_MSG(false, "unhandled descriptor type");

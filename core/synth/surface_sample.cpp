@@ -36,9 +36,9 @@ SurfaceSample SampleSurfacePoissonDisk(const Mesh& mesh, double min_distance, Rn
   };
   for (size_t k = 0; k < n; ++k) {
     const double u = rng->Uniform() * area;
-    const size_t f = std::min(mesh.faces.size() - 1,
-                              static_cast<size_t>(std::lower_bound(cum.begin(), cum.end(), u) -
-                                                  cum.begin()));
+    const size_t f =
+        std::min(mesh.faces.size() - 1,
+                 static_cast<size_t>(std::lower_bound(cum.begin(), cum.end(), u) - cum.begin()));
     double s = rng->Uniform(), t = rng->Uniform();
     if (s + t > 1) s = 1 - s, t = 1 - t;
     const auto& F = mesh.faces[f];

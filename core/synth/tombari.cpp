@@ -345,7 +345,8 @@ TombariSummary::Dataset Finish(const DatasetWriter& w, const std::string& name,
 }
 
 void WriteModels(const DatasetWriter& w, const std::vector<Mesh>& models, cloud::PlyFormat format,
-                 JobOutput* out, const std::vector<std::vector<Eigen::Vector3f>>* normals = nullptr) {
+                 JobOutput* out,
+                 const std::vector<std::vector<Eigen::Vector3f>>* normals = nullptr) {
   for (size_t i = 0; i < models.size(); ++i)
     w.Write("models/" + models[i].name + ".ply",
             cloud::FormatPly(models[i], normals ? (*normals)[i] : std::vector<Eigen::Vector3f>{},
@@ -564,8 +565,8 @@ TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_r
                                         "gaussian", o.noise_levels_mr, &mo_rv, &files));
     }
     if (want_kin) {
-      summary.datasets.push_back(Finish(wkin, "kinect", jobs_kin, vmodels, vmodel_mr, vmr, vo, "kinect",
-                                        {0.0}, &mo_kin, &files));
+      summary.datasets.push_back(Finish(wkin, "kinect", jobs_kin, vmodels, vmodel_mr, vmr, vo,
+                                        "kinect", {0.0}, &mo_kin, &files));
     }
   }
 

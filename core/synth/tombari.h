@@ -71,9 +71,9 @@ struct TombariOptions {
   // frames, and their density relative to the model is what the descriptors see (issue 12). The
   // Kinect set keeps the camera's resolution.
   int random_views_supersample = 1;
-  int min_visible_pixels = 150;         // an instance seen on fewer pixels is not listed
-  double min_listed_overlap = 0.05;     // nor one whose InstanceOverlap (3 mr) is below this
-  PinholeCamera camera;                 // Kinect v1 intrinsics by default
+  int min_visible_pixels = 150;      // an instance seen on fewer pixels is not listed
+  double min_listed_overlap = 0.05;  // nor one whose InstanceOverlap (3 mr) is below this
+  PinholeCamera camera;              // Kinect v1 intrinsics by default
   KinectProfile kinect;
 
   cloud::PlyFormat scene_format = cloud::PlyFormat::kBinaryLittleEndian;
