@@ -50,6 +50,7 @@
 #include "core/util/rng.h"
 #include "core/util/timer.h"
 #include "experiments/dataset_layout.h"
+#include "experiments/artifact_codec.h"
 #include "experiments/experiment.h"
 
 namespace hribench::exp {
@@ -64,49 +65,11 @@ const std::vector<std::string> kMethods = {"det_sbp",  "det_sbp_frame", "det_iss
                                            "desc_sbp", "desc_shot",     "desc_fpfh", "desc_si"};
 
 // ---- byte serialisation of stage artifacts ------------------------------------------------------
-class Writer {
+// Stage artifacts: the shared codec, its errors labelled with this experiment's name.
+using Writer = ArtifactWriter;
+class Reader : public ArtifactReader {
  public:
-  template <typename T>
-  void Pod(const T& v) {
-    s_.append(reinterpret_cast<const char*>(&v), sizeof(T));
-  }
-  template <typename T>
-  void Vec(const std::vector<T>& v) {
-    Pod<uint64_t>(v.size());
-    s_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-  }
-  std::string str() && { return std::move(s_); }
-
- private:
-  std::string s_;
-};
-class Reader {
- public:
-  explicit Reader(const std::string& s) : s_(s) {}
-  template <typename T>
-  T Pod() {
-    Need(sizeof(T));
-    T v;
-    std::memcpy(&v, s_.data() + off_, sizeof(T));
-    off_ += sizeof(T);
-    return v;
-  }
-  template <typename T>
-  std::vector<T> Vec() {
-    const uint64_t n = Pod<uint64_t>();
-    Need(n * sizeof(T));
-    std::vector<T> v(n);
-    if (n) std::memcpy(static_cast<void*>(v.data()), s_.data() + off_, n * sizeof(T));
-    off_ += n * sizeof(T);
-    return v;
-  }
-
- private:
-  void Need(size_t n) const {
-    if (off_ + n > s_.size()) throw Error("chapter5: truncated stage artifact");
-  }
-  const std::string& s_;
-  size_t off_ = 0;
+  explicit Reader(const std::string& s) : ArtifactReader(s, "chapter5") {}
 };
 
 std::string CloudHash(const std::vector<Vector3f>& pts) {
