@@ -1,35 +1,47 @@
-# hribench_experiments: runner, config, outputs, and one .cpp per experiment / data command /
-# benchmark (each registers itself). An OBJECT library so every registration is linked in.
-file(GLOB exp_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-file(GLOB exp_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-if(exp_tests)
-  list(REMOVE_ITEM exp_srcs ${exp_tests})
-endif()
-add_library(hribench_experiments OBJECT ${exp_srcs})
-target_link_libraries(hribench_experiments PUBLIC
-  hribench_core_util hribench_core_cloud hribench_core_synth hribench_core_image
-  hribench_core_learn hribench_core_eval hribench_core_features3d hribench_core_keypoints3d
-  yaml-cpp nlohmann_json::nlohmann_json)
-target_compile_definitions(hribench_experiments PUBLIC ${HRIBENCH_SOURCE_DIR_DEF})
-# The commit only where provenance reads it: a new commit recompiles one file, not the folder.
-set_source_files_properties(runner.cpp PROPERTIES COMPILE_DEFINITIONS
-  "HRIBENCH_GIT_COMMIT=\"${HRIBENCH_GIT_COMMIT}\";HRIBENCH_VERSION=\"${PROJECT_VERSION}\"")
-hribench_target_options(hribench_experiments)
+# experiments/: the harness at the bottom, one folder per chapter above it, the CLI on top.
+#   harness/        hribench_harness: experiment interface, registry, values, config, runner
+#                   (plan, cache, local execution), Slurm, outputs (tables, plots), report, check.
+#                   Depends on core/util, yaml-cpp and nlohmann-json only.
+#   chapterN/       hribench_chapterN: the chapter's experiment, its data generator, its benchmark
+#                   and its tests.
+#   cli/main.cpp    the hribench executable.
+# Every library here is an OBJECT library linked straight into the executable, because
+# experiments, data commands and benchmarks register themselves from static initialisers
+# (a static archive would drop them). OBJECT files reach only the targets that link them
+# directly, so hribench lists every folder's library below.
 
-add_subdirectory(chapter8)
+# hribench_experiment_folder(NAME DEPS libs... [TEST_LIBS libs...]): OBJECT library
+# hribench_NAME from every *.cpp of the calling folder except *_test.cpp; one ctest per
+# *_test.cpp, linked with the harness and TEST_LIBS, built after the executable (the end-to-end
+# tests run it).
+function(hribench_experiment_folder name)
+  cmake_parse_arguments(F "" "" "DEPS;TEST_LIBS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  if(tests)
+    list(REMOVE_ITEM srcs ${tests})
+  endif()
+  add_library(hribench_${name} OBJECT ${srcs})
+  target_link_libraries(hribench_${name} PUBLIC hribench_harness ${F_DEPS})
+  target_compile_definitions(hribench_${name} PRIVATE ${HRIBENCH_SOURCE_DIR_DEF})
+  hribench_target_options(hribench_${name})
+  target_link_libraries(hribench PRIVATE hribench_${name})
+  foreach(t ${tests})
+    get_filename_component(tn ${t} NAME_WE)
+    hribench_add_test(${tn} SOURCES ${t} LIBS hribench_harness ${F_TEST_LIBS})
+    add_dependencies(${tn} hribench)
+  endforeach()
+endfunction()
 
 add_executable(hribench cli/main.cpp)
-target_link_libraries(hribench PRIVATE hribench_experiments hribench_chapter8)
 set_target_properties(hribench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 hribench_target_options(hribench)
 
-foreach(t ${exp_tests})
-  get_filename_component(tn ${t} NAME_WE)
-  hribench_add_test(${tn} SOURCES ${t} LIBS hribench_experiments)
-  add_dependencies(${tn} hribench)
-endforeach()
+add_subdirectory(harness)
+target_link_libraries(hribench PRIVATE hribench_harness)
+add_subdirectory(chapter3)
+add_subdirectory(chapter3_3dsp)
+add_subdirectory(chapter5)
 add_subdirectory(chapter6)
-
-# Chapters in their own folders (each an OBJECT library linked into hribench, so its
-# registrations are linked in).
 add_subdirectory(chapter7)
+add_subdirectory(chapter8)

@@ -23,7 +23,7 @@
 #include "core/util/fs.h"
 #include "core/util/hash.h"
 #include "core/util/timer.h"
-#include "experiments/experiment.h"
+#include "experiments/harness/experiment.h"
 
 namespace hribench::exp {
 namespace {

@@ -17,8 +17,8 @@
 #include "core/util/error.h"
 #include "core/util/fs.h"
 #include "core/util/hash.h"
-#include "experiments/config.h"
-#include "experiments/experiment.h"
+#include "experiments/harness/config.h"
+#include "experiments/harness/experiment.h"
 
 extern char** environ;
 

@@ -12,8 +12,8 @@
 #include "core/util/error.h"
 #include "core/util/fs.h"
 #include "core/util/timer.h"
-#include "experiments/config.h"
-#include "experiments/experiment.h"
+#include "experiments/harness/config.h"
+#include "experiments/harness/experiment.h"
 
 namespace hribench::exp {
 namespace {

@@ -42,9 +42,9 @@
 #include "core/util/hash.h"
 #include "core/util/rng.h"
 #include "core/util/timer.h"
-#include "experiments/dataset_layout.h"
-#include "experiments/artifact_codec.h"
-#include "experiments/experiment.h"
+#include "experiments/chapter5/dataset_layout.h"
+#include "experiments/harness/artifact_codec.h"
+#include "experiments/harness/experiment.h"
 
 namespace hribench::exp {
 namespace {

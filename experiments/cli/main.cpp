@@ -9,12 +9,12 @@
 #include "core/util/fs.h"
 #include "core/util/log.h"
 #include "core/util/parallel.h"
-#include "experiments/check.h"
-#include "experiments/config.h"
-#include "experiments/experiment.h"
-#include "experiments/runner.h"
-#include "experiments/select_command.h"
-#include "experiments/slurm.h"
+#include "experiments/harness/check.h"
+#include "experiments/harness/config.h"
+#include "experiments/harness/experiment.h"
+#include "experiments/harness/runner.h"
+#include "experiments/chapter3/select_command.h"
+#include "experiments/harness/slurm.h"
 
 using namespace hribench;
 using namespace hribench::exp;

@@ -1,4 +1,4 @@
-# Tolerances for `hribench check RUN --against <this folder>` (experiments/check.h).
+# Tolerances for `hribench check RUN --against <this folder>` (experiments/harness/check.h).
 # A numeric cell passes when |golden - run| <= abs OR <= rel * |golden|;
 # text cells must match exactly. Per table and column, e.g.:
 #   tables:

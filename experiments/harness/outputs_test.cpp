@@ -1,0 +1,330 @@
+#include <unistd.h>
+
+#include <catch.hpp>
+#include <cmath>
+#include <limits>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/util/error.h"
+#include "core/util/fs.h"
+#include "experiments/harness/outputs.h"
+#include "experiments/harness/report.h"
+
+using namespace hribench;
+using namespace hribench::exp;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string TempDir(const std::string& tag) {
+  const std::string d = (fs::temp_directory_path() /
+                         ("hribench_outputs_test_" + tag + "_" + std::to_string(::getpid())))
+                            .string();
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+Table SampleTable() {
+  Table t;
+  t.name = "table_x_sample";
+  t.title = "Accuracy & size of 100% _special_ {things} #1";
+  t.notes = "Computed on the small profile; a|b.";
+  t.thesis_reference = "table_3_9_local_features_knn";
+  t.columns = {{"feature", "Feature", 4, ""},
+               {"accuracy", "Accuracy", 2, "%"},
+               {"count", "", 4, ""},
+               {"ratio", "Ratio", 3, ""}};
+  t.AddRow({"plain", 51.234, 3, 0.5});
+  t.AddRow({"comma, inside", 7.0, -4, -0.0});
+  t.AddRow({"quote \"q\" here", 1e-9, int64_t{123456789012}, std::nan("")});
+  t.AddRow({"multi\nline", Cell::Empty(), 0, std::numeric_limits<double>::infinity()});
+  t.AddRow({"pipe | back\\slash $x^2$ ~ _", 99.995, 1, 2.0});
+  t.AddRow({" lead space", 1.0, 2, 3.0});
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("CSV round trip keeps commas, quotes, newlines and numbers") {
+  const Table t = SampleTable();
+  const std::string csv = TableToCsv(t);
+  CHECK(csv.find("\"comma, inside\"") != std::string::npos);
+  CHECK(csv.find("\"quote \"\"q\"\" here\"") != std::string::npos);
+  CHECK(csv.find("\"multi\nline\"") != std::string::npos);
+  CHECK(csv.substr(0, csv.find('\n')) == "feature,accuracy,count,ratio");
+  const Table back = ParseCsvTable(csv, "mem.csv", t.name);
+  REQUIRE(back.columns.size() == t.columns.size());
+  REQUIRE(back.rows.size() == t.rows.size());
+  for (size_t r = 0; r < t.rows.size(); ++r)
+    for (size_t c = 0; c < t.columns.size(); ++c) CHECK(back.Format(r, c) == t.Format(r, c));
+  CHECK(back.rows[0][0].kind == Cell::Kind::kText);
+  CHECK(back.rows[0][1].kind == Cell::Kind::kReal);
+  CHECK(back.rows[0][1].real == Approx(51.23));
+  CHECK(back.rows[1][2].kind == Cell::Kind::kInt);
+  CHECK(back.rows[1][2].integer == -4);
+  CHECK(back.rows[2][2].integer == 123456789012);
+  CHECK(std::isnan(back.rows[2][3].real));
+  CHECK(back.rows[3][1].empty());
+  CHECK(back.columns[1].precision == 2);
+  CHECK(back.columns[3].precision == 3);
+  // Writing what we read gives the same bytes.
+  CHECK(TableToCsv(back) == csv);
+}
+
+TEST_CASE("CSV reader: identifiers stay text, CRLF and BOM accepted, one-column empties") {
+  const Table t = ParseCsvTable("\xEF\xBB\xBFid,code,v,e\r\nV1,007,2.50,1e-3\r\nX,+5,1,2E+1\r\n", "m.csv", "m");
+  REQUIRE(t.rows.size() == 2);
+  CHECK(t.columns[0].name == "id");
+  CHECK(t.rows[0][1].kind == Cell::Kind::kText);
+  CHECK(t.rows[1][1].kind == Cell::Kind::kText);
+  CHECK(t.rows[0][2].kind == Cell::Kind::kReal);
+  CHECK(t.rows[1][2].kind == Cell::Kind::kInt);
+  CHECK(t.Format(0, 2) == "2.50");
+  CHECK(t.rows[0][3].kind == Cell::Kind::kReal);
+  CHECK(t.Format(0, 3) == "0.001");
+  CHECK(t.Format(1, 3) == "20.000");
+
+  Table one;
+  one.name = "one";
+  one.columns = {{"x", "", 2, ""}};
+  one.AddRow({Cell::Empty()});
+  one.AddRow({1.5});
+  const Table back = ParseCsvTable(TableToCsv(one), "one.csv", "one");
+  REQUIRE(back.rows.size() == 2);
+  CHECK(back.rows[0][0].empty());
+}
+
+TEST_CASE("Malformed CSV throws naming file and line") {
+  try {
+    ParseCsvTable("a,b\n1,2\n3,\"open\n4,5\n", "bad.csv", "bad");
+    FAIL("expected an error");
+  } catch (const Error& e) {
+    CHECK(std::string(e.what()).find("bad.csv:3") != std::string::npos);
+    CHECK(std::string(e.what()).find("unterminated") != std::string::npos);
+  }
+  try {
+    ParseCsvTable("a,b\n1,2\n3,4,5\n", "rag.csv", "rag");
+    FAIL("expected an error");
+  } catch (const Error& e) {
+    CHECK(std::string(e.what()).find("rag.csv:3") != std::string::npos);
+    CHECK(std::string(e.what()).find("3 fields") != std::string::npos);
+  }
+  CHECK_THROWS_AS(ParseCsvTable("a,b\n1,x\"y\n", "s.csv", "s"), Error);
+  CHECK_THROWS_AS(ParseCsvTable("", "e.csv", "e"), Error);
+  CHECK_THROWS_AS(ReadCsvTable("/nonexistent/dir/t.csv"), Error);
+}
+
+TEST_CASE("Every thesis reference CSV reads and writes back byte for byte") {
+  const fs::path dir = fs::path(HRIBENCH_SOURCE_DIR) / "results/reference/thesis";
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".csv") continue;
+    ++files;
+    INFO(e.path().string());
+    const Table t = ReadCsvTable(e.path().string());
+    CHECK(t.name == e.path().stem().string());
+    CHECK(!t.columns.empty());
+    CHECK(!t.rows.empty());
+    CHECK(TableToCsv(t) == ReadFile(e.path().string()));
+  }
+  CHECK(files >= 18);
+  const Table t = ReadCsvTable((dir / "table_3_3_descriptor_cv_accuracy.csv").string());
+  CHECK(t.rows[0][0].kind == Cell::Kind::kText);
+  CHECK(t.rows[0][1].kind == Cell::Kind::kInt);
+  CHECK(t.rows[0][4].kind == Cell::Kind::kReal);
+  CHECK(t.rows[0][4].real == Approx(51.84));
+}
+
+TEST_CASE("Markdown and LaTeX escape special characters") {
+  const Table t = SampleTable();
+  const std::string md = TableToMarkdown(t);
+  CHECK(md.find("pipe \\| back\\\\slash") != std::string::npos);
+  CHECK(md.find("multi<br>line") != std::string::npos);
+  CHECK(md.find("| Accuracy (%) |") != std::string::npos);
+  CHECK(md.find("| count |") != std::string::npos);  // empty label -> name
+  CHECK(md.find("| --- | ---: | ---: | ---: |") != std::string::npos);
+  CHECK(md.find("Computed on the small profile") != std::string::npos);
+  CHECK(md.rfind("### Accuracy & size", 0) == 0);
+
+  const std::string tex = TableToLatex(t);
+  CHECK(tex.find("\\toprule") != std::string::npos);
+  CHECK(tex.find("\\midrule") != std::string::npos);
+  CHECK(tex.find("\\bottomrule") != std::string::npos);
+  CHECK(tex.find("\\caption{Accuracy \\& size of 100\\% \\_special\\_ \\{things\\} \\#1}") !=
+        std::string::npos);
+  CHECK(tex.find("back\\textbackslash{}slash \\$x\\textasciicircum{}2\\$ \\textasciitilde{} \\_") !=
+        std::string::npos);
+  CHECK(tex.find("\\begin{tabular}{lrrr}") != std::string::npos);
+  CHECK(tex.find("Accuracy (\\%)") != std::string::npos);
+  CHECK(tex.find("multi line") != std::string::npos);
+}
+
+TEST_CASE("JSON carries metadata and formatted cells") {
+  const auto j = nlohmann::json::parse(TableToJson(SampleTable()));
+  CHECK(j["name"] == "table_x_sample");
+  CHECK(j["thesis_reference"] == "table_3_9_local_features_knn");
+  CHECK(j["columns"][1]["unit"] == "%");
+  CHECK(j["columns"][1]["precision"] == 2);
+  CHECK(j["rows"][0][1] == "51.23");
+  CHECK(j["rows"][1][3] == "0.000");  // no negative zero
+  CHECK(j["rows"][2][3] == "nan");
+  CHECK(j["rows"][3][3] == "inf");
+}
+
+TEST_CASE("WriteTable writes four files, byte-identical on a second write") {
+  const std::string d1 = TempDir("t1"), d2 = TempDir("t2");
+  const Table t = SampleTable();
+  WriteTable(t, d1);
+  WriteTable(t, d2);
+  for (const char* ext : {".csv", ".md", ".tex", ".json"}) {
+    INFO(ext);
+    const std::string a = ReadFile(d1 + "/" + t.name + ext);
+    CHECK(!a.empty());
+    CHECK(a == ReadFile(d2 + "/" + t.name + ext));
+  }
+  WriteTable(t, d1);  // overwrite in place
+  CHECK(ReadFile(d1 + "/" + t.name + ".csv") == ReadFile(d2 + "/" + t.name + ".csv"));
+  Table bad = t;
+  bad.name = "";
+  CHECK_THROWS_AS(WriteTable(bad, d1), Error);
+  fs::remove_all(d1);
+  fs::remove_all(d2);
+}
+
+namespace {
+Plot SamplePlot() {
+  Plot p;
+  p.name = "figure_test";
+  p.title = "Repeatability of 'SBP' vs ISS_3D";
+  p.xlabel = "scale (mesh resolutions)";
+  p.ylabel = "repeatability";
+  p.series.push_back({"SBP", {1, 2, 4, 8}, {0.9, 0.8, 0.6, 0.3}, {}, "linespoints"});
+  p.series.push_back({"ISS", {1, 2, 4, 8}, {0.7, 0.6, 0.5, 0.4}, {0.05, 0.04, 0.03, 0.02}, "lines"});
+  p.logx = true;
+  return p;
+}
+}  // namespace
+
+TEST_CASE("WritePlot renders PNG and SVG deterministically") {
+  const std::string d1 = TempDir("p1"), d2 = TempDir("p2");
+  Plot p = SamplePlot();
+  WritePlot(p, d1);
+  WritePlot(p, d2);
+  const std::string png = ReadFile(d1 + "/figure_test.png");
+  REQUIRE(png.size() > 1000);
+  CHECK(png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+  const std::string svg = ReadFile(d1 + "/figure_test.svg");
+  CHECK(svg.find("<svg") != std::string::npos);
+  CHECK(svg.find("</svg>") != std::string::npos);
+  CHECK(png == ReadFile(d2 + "/figure_test.png"));
+  CHECK(svg == ReadFile(d2 + "/figure_test.svg"));
+  const std::string gp = ReadFile(d1 + "/figure_test.gp");
+  CHECK(gp.find("set logscale x") != std::string::npos);
+  CHECK(gp.find("yerrorlines") != std::string::npos);
+  CHECK(ReadFile(d1 + "/figure_test.dat").find("# series 1: ISS") != std::string::npos);
+  // No temporary files left behind.
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(d1)) {
+    (void)e;
+    ++files;
+  }
+  CHECK(files == 4);
+
+  // Categorical grouped bars with error bars.
+  Plot bars;
+  bars.name = "bars";
+  bars.title = "Accuracy per descriptor";
+  bars.xtics = {"NARF", "PFH", "FPFH"};
+  bars.series.push_back({"kNN", {0, 1, 2}, {32.3, 33.0, 36.3}, {2.3, 1.8, 1.6}, "boxes"});
+  bars.series.push_back({"SVM", {0, 1, 2}, {40, 41, 45}, {}, "boxes"});
+  bars.logy = true;
+  WritePlot(bars, d1);
+  const std::string bgp = ReadFile(d1 + "/bars.gp");
+  CHECK(bgp.find("set xtics ('NARF' 0, 'PFH' 1, 'FPFH' 2)") != std::string::npos);
+  CHECK(bgp.find("boxerrorbars") != std::string::npos);
+  CHECK(ReadFile(d1 + "/bars.png").compare(0, 4, "\x89PNG") == 0);
+  fs::remove_all(d1);
+  fs::remove_all(d2);
+}
+
+TEST_CASE("WritePlot rejects bad input and reports gnuplot errors") {
+  const std::string d = TempDir("p3");
+  Plot p = SamplePlot();
+  p.series[0].style = "sparkles";
+  try {
+    WritePlot(p, d);
+    FAIL("expected an error");
+  } catch (const Error& e) {
+    CHECK(std::string(e.what()).find("sparkles") != std::string::npos);
+    CHECK(std::string(e.what()).find("linespoints") != std::string::npos);
+  }
+  p = SamplePlot();
+  p.series[1].y_err.pop_back();
+  CHECK_THROWS_AS(WritePlot(p, d), Error);
+  p = SamplePlot();
+  p.series.clear();
+  CHECK_THROWS_AS(WritePlot(p, d), Error);
+  // All values non-positive on a log axis: gnuplot itself fails, and its message is in the error.
+  p = SamplePlot();
+  p.logy = true;
+  p.series.resize(1);
+  p.series[0].y = {0, -1, -2, 0};
+  try {
+    WritePlot(p, d);
+    FAIL("expected a gnuplot error");
+  } catch (const Error& e) {
+    CHECK(std::string(e.what()).find("gnuplot failed") != std::string::npos);
+  }
+  fs::remove_all(d);
+}
+
+TEST_CASE("Report shows our tables beside the thesis's") {
+  const std::string d = TempDir("r");
+  ReportInput in;
+  in.title = "Chapter 3 <local features> & kNN";
+  in.experiment = "chapter3_local";
+  in.description = "3D local features with kNN";
+  in.config_text = "experiment: chapter3_local\nparams:\n  k: 5\n";
+  Table ours = SampleTable();
+  in.tables.push_back(ours);
+  Table orphan = SampleTable();
+  orphan.name = "table_orphan";
+  orphan.thesis_reference = "table_does_not_exist";
+  in.tables.push_back(orphan);
+  Table plain = SampleTable();
+  plain.name = "table_plain";
+  plain.thesis_reference = "";
+  in.tables.push_back(plain);
+  Plot p = SamplePlot();
+  in.plots.push_back(p);
+  in.findings = {"SBP is **faster** than <FPFH>."};
+  in.reference_dir = std::string(HRIBENCH_SOURCE_DIR) + "/results/reference/thesis";
+  in.provenance = {{"git_commit", "abc123"}, {"dirty", true}, {"machine", "box"},
+                   {"cores", 2}, {"wall_time_s", 12.5}};
+  in.failed_jobs = {"deadbeef: boom <x> (logs/deadbeef.log)"};
+  WriteReport(in, d);
+  const std::string md = ReadFile(d + "/report.md");
+  const std::string html = ReadFile(d + "/report.html");
+  for (const std::string* s : {&md, &html}) {
+    CHECK(s->find("Thesis (reference)") != std::string::npos);
+    CHECK(s->find("hribench (this run)") != std::string::npos);
+    CHECK(s->find("FPFH") != std::string::npos);   // a row of the thesis table
+    CHECK(s->find("36.27") != std::string::npos);  // a number of the thesis table
+    CHECK(s->find("51.23") != std::string::npos);  // a number of ours
+    CHECK(s->find("table_does_not_exist") != std::string::npos);
+    CHECK(s->find("abc123") != std::string::npos);
+    CHECK(s->find("deadbeef") != std::string::npos);
+    CHECK(s->find("plots/figure_test.png") != std::string::npos);
+    CHECK(s->find("k: 5") != std::string::npos);
+  }
+  CHECK(html.find("<FPFH>") == std::string::npos);
+  CHECK(html.find("&lt;FPFH&gt;") != std::string::npos);
+  CHECK(html.find("Chapter 3 &lt;local features&gt; &amp; kNN") != std::string::npos);
+  CHECK(html.find("<style>") != std::string::npos);
+  CHECK(html.find("http") == std::string::npos);  // no external assets
+  WriteReport(in, d);
+  CHECK(ReadFile(d + "/report.html") == html);
+  fs::remove_all(d);
+}
