@@ -108,3 +108,12 @@ add_subdirectory(core/registration)
 add_subdirectory(experiments)
 # Independent reference programs (PCL only, none of core/ or experiments/) and their tests.
 add_subdirectory(tests/reference)
+
+# `cmake --install build --prefix P` (or `make install PREFIX=P`): the executable in P/bin and
+# what it reads at run time in P/share/hribench (harness/home.h finds it from the executable).
+# Run folders and the cache go to the working directory of each run.
+install(TARGETS hribench RUNTIME DESTINATION bin)
+install(DIRECTORY configs DESTINATION share/hribench)
+install(DIRECTORY results/reference DESTINATION share/hribench/results)
+install(DIRECTORY third_party DESTINATION share/hribench)
+install(FILES README.md DESTINATION share/doc/hribench)

@@ -5,6 +5,7 @@
 #   make test                                      unit + end-to-end tests (ctest)
 #   make check                                     small profile vs results/golden/
 #   make bench                                     benchmark programs (same-run ratios)
+#   make install PREFIX=/opt/hribench              executable + configs + reference tables
 SHELL := /bin/bash
 PROFILE ?= default
 BUILD ?= build
@@ -15,7 +16,7 @@ SUFFIX := $(if $(filter default,$(PROFILE)),,-$(PROFILE))
 
 .PHONY: compare-real-scans all setup build test reproduce reproduce-chapter3 reproduce-chapter5 \
         reproduce-chapter6 reproduce-chapter7 reproduce-chapter8 check bench golden \
-        data-chapter3 data-chapter5 data-chapter6 data-chapter7 fuzz clean format
+        data-chapter3 data-chapter5 data-chapter6 data-chapter7 fuzz clean format install
 
 all: build
 
@@ -28,6 +29,13 @@ $(BUILD)/CMakeCache.txt:
 
 build: setup $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j$(JOBS)
+
+PREFIX ?= /usr/local
+# install: PREFIX/bin/hribench and PREFIX/share/hribench/{configs,results/reference,third_party};
+# the installed binary finds them from its own location (or $$HRIBENCH_HOME) and writes run
+# folders and the cache under the working directory.
+install: build
+	@cmake --install $(BUILD) --prefix $(PREFIX)
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS) --timeout 900

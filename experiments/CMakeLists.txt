@@ -45,3 +45,8 @@ add_subdirectory(chapter5)
 add_subdirectory(chapter6)
 add_subdirectory(chapter7)
 add_subdirectory(chapter8)
+
+# The installed binary, run from an empty folder (scripts/install-test.sh).
+add_test(NAME install_test COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/install-test.sh
+         ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(install_test PROPERTIES TIMEOUT 600)

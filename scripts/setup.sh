@@ -5,10 +5,10 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake pkg-config git ca-certificates
-  libeigen3-dev libboost-dev libboost-filesystem-dev
+  libeigen3-dev
   libopencv-dev libpcl-dev libsvm-dev libceres-dev
   libyaml-cpp-dev libcli11-dev catch2
-  libgnuplot-iostream-dev gnuplot-nox
+  gnuplot-nox
   libvlfeat-dev libembree-dev libtbb-dev
   libcgal-demo
   nlohmann-json3-dev zlib1g-dev libpng-dev libjpeg-dev

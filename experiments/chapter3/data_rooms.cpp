@@ -2,12 +2,13 @@
 // the synthetic RobotVision@ImageCLEF 2012/2013 sequences (core/synth/rooms.h, issue 5; thesis
 // 2.1.3.1) written in the real datasets' layouts (core/image/imageclef.h), and
 // `hribench bench rooms`: frames/s of 640x480 RGB-D generation (issue 5 target: >= 30 on 2 cores).
+#include <malloc.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <malloc.h>
 #include <map>
 #include <mutex>
 #include <string>
@@ -23,6 +24,7 @@
 #include "core/util/timer.h"
 #include "experiments/harness/config.h"
 #include "experiments/harness/experiment.h"
+#include "experiments/harness/home.h"
 
 namespace hribench::exp {
 namespace {
@@ -31,7 +33,8 @@ namespace fs = std::filesystem;
 using synth::DatasetLayout;
 
 const std::vector<std::string>& AllSequenceNames() {
-  static const std::vector<std::string> n = {"training1", "training2", "training3", "test1", "test2", "test"};
+  static const std::vector<std::string> n = {"training1", "training2", "training3",
+                                             "test1",     "test2",     "test"};
   return n;
 }
 
@@ -51,8 +54,8 @@ std::vector<ParamSpec> RoomsSpecs() {
     s.doc = std::move(doc);
     return s;
   };
-  const auto I = [](std::string key, int64_t def, std::optional<double> lo, std::optional<double> hi,
-                    std::string doc) {
+  const auto I = [](std::string key, int64_t def, std::optional<double> lo,
+                    std::optional<double> hi, std::string doc) {
     ParamSpec s;
     s.key = std::move(key);
     s.type = ParamType::kInt;
@@ -71,38 +74,81 @@ std::vector<ParamSpec> RoomsSpecs() {
     return s;
   };
   std::vector<ParamSpec> s;
-  s.push_back({"layout", ParamType::kEnum, "imageclef2012", {}, {}, {"imageclef2012", "imageclef2013"},
-               "which dataset to imitate: 2012 (visual + depth images, Table 2.1) or 2013 (PCD, Table 2.2)"});
-  s.push_back({"out", ParamType::kString, "data/imageclef2012-synth", {}, {}, {}, "output folder (--out overrides)"});
+  s.push_back({"layout",
+               ParamType::kEnum,
+               "imageclef2012",
+               {},
+               {},
+               {"imageclef2012", "imageclef2013"},
+               "which dataset to imitate: 2012 (visual + depth images, Table 2.1) or 2013 (PCD, "
+               "Table 2.2)"});
+  s.push_back({"out",
+               ParamType::kString,
+               "data/imageclef2012-synth",
+               {},
+               {},
+               {},
+               "output folder (--out overrides)"});
   Value::List all;
   for (const auto& n : AllSequenceNames()) all.push_back(n);
-  s.push_back({"sequences", ParamType::kStringList, Value::List{}, {}, {}, AllSequenceNames(),
-               "sequences to write (empty = all of the layout: 2012 training1-3 test1 test2; 2013 training1 training2 test)"});
+  s.push_back({"sequences",
+               ParamType::kStringList,
+               Value::List{},
+               {},
+               {},
+               AllSequenceNames(),
+               "sequences to write (empty = all of the layout: 2012 training1-3 test1 test2; 2013 "
+               "training1 training2 test)"});
   s.push_back(R("frame_scale", 1.0, 1e-4, 1.0,
-                "frames per category and sequence = round(Table 2.1/2.2 count x frame_scale); 1 = exact counts"));
+                "frames per category and sequence = round(Table 2.1/2.2 count x frame_scale); 1 = "
+                "exact counts"));
   s.push_back(I("min_frames", 1, 0, 1000, "lower bound of every scaled per-category count"));
-  s.push_back(I("building_seed", 1, 0, {}, "floor plan and base furniture (the same building every day)"));
-  s.push_back(I("seed", 1, 0, {}, "trajectories, days and sensor noise (same seeds -> byte-identical files)"));
-  s.push_back({"meshes_dir", ParamType::kString, "data/meshes", {}, {}, {},
-               "folder of real scanned meshes (scripts/fetch-meshes.sh); missing = primitives only"});
-  s.push_back({"decor_meshes", ParamType::kStringList, Value::List{Value("cow"), Value("elephant"), Value("dino")}, {}, {}, {},
+  s.push_back(
+      I("building_seed", 1, 0, {}, "floor plan and base furniture (the same building every day)"));
+  s.push_back(I("seed", 1, 0, {},
+                "trajectories, days and sensor noise (same seeds -> byte-identical files)"));
+  s.push_back(
+      {"meshes_dir",
+       ParamType::kString,
+       "data/meshes",
+       {},
+       {},
+       {},
+       "folder of real scanned meshes (scripts/fetch-meshes.sh); missing = primitives only"});
+  s.push_back({"decor_meshes",
+               ParamType::kStringList,
+               Value::List{Value("cow"), Value("elephant"), Value("dino")},
+               {},
+               {},
+               {},
                "mesh stems in meshes_dir placed as decoration on desks, shelves, in halls"});
-  s.push_back(I("decor_max_faces", 20000, 0, {}, "skip decor meshes with more faces (render speed)"));
+  s.push_back(
+      I("decor_max_faces", 20000, 0, {}, "skip decor meshes with more faces (render speed)"));
   s.push_back(I("jpeg_quality", 90, 1, 100, "visual image JPEG quality"));
   s.push_back(B("write_raw_depth", true, "2012: also write 16-bit depth PNGs (mm)"));
   s.push_back(B("pcd_compressed", true, "2013: PCL binary_compressed PCD (else binary)"));
   s.push_back(B("contact_sheet", true, "write contact_<seq>.png (RGB + depth per category)"));
-  s.push_back(R("camera_height", sq.camera_height, 0.3, 2.2, "m, robot-mounted Kinect above the floor"));
-  s.push_back(R("kinect.disparity_noise", k.disparity_noise, 0.0, 5.0, "raw disparity noise (1/8 px units)"));
-  s.push_back(R("kinect.edge_dropout", k.edge_dropout, 0.0, 1.0, "probability of a missing reading at depth edges"));
+  s.push_back(
+      R("camera_height", sq.camera_height, 0.3, 2.2, "m, robot-mounted Kinect above the floor"));
+  s.push_back(R("kinect.disparity_noise", k.disparity_noise, 0.0, 5.0,
+                "raw disparity noise (1/8 px units)"));
+  s.push_back(R("kinect.edge_dropout", k.edge_dropout, 0.0, 1.0,
+                "probability of a missing reading at depth edges"));
   s.push_back(R("kinect.read_noise", k.read_noise, 0.0, 0.2, "RGB additive noise (linear units)"));
   s.push_back(R("kinect.shot_noise", k.shot_noise, 0.0, 0.2, "RGB shot noise factor"));
-  s.push_back(R("kinect.gain_max", k.gain_max, 0.1, 64.0, "auto-exposure gain limit (dark rooms get noisy)"));
+  s.push_back(R("kinect.gain_max", k.gain_max, 0.1, 64.0,
+                "auto-exposure gain limit (dark rooms get noisy)"));
   for (const std::string& n : AllSequenceNames()) {
     const std::string p = "sequence." + n + ".";
-    s.push_back({p + "lighting", ParamType::kEnum, "day", {}, {}, {"day", "sunny", "evening", "night"},
+    s.push_back({p + "lighting",
+                 ParamType::kEnum,
+                 "day",
+                 {},
+                 {},
+                 {"day", "sunny", "evening", "night"},
                  "lighting condition of the sequence's day"});
-    s.push_back(R(p + "lights_off", 0.0, 0.0, 1.0, "fraction of rooms (not the corridor) with lights off"));
+    s.push_back(
+        R(p + "lights_off", 0.0, 0.0, 1.0, "fraction of rooms (not the corridor) with lights off"));
     s.push_back(R(p + "light_scale", 1.0, 0.05, 10.0, "artificial light power factor"));
     s.push_back(R(p + "glare", 0.0, 0.0, 20.0, "extra window radiance on the sun (south) side"));
     s.push_back(R(p + "exposure_bias", 0.0, -3.0, 3.0, "EV offset of the auto-exposure"));
@@ -114,15 +160,9 @@ std::vector<ParamSpec> RoomsSpecs() {
 }
 #pragma GCC diagnostic pop
 
-std::string FindDir(const std::string& dir) {
-  if (fs::path(dir).is_absolute() || fs::is_directory(dir)) return dir;
-  const std::string alt = (fs::path(HRIBENCH_SOURCE_DIR) / dir).string();
-  return fs::is_directory(alt) ? alt : dir;
-}
-
 // Sequence options for sequence `name` (index k in the layout) from the resolved parameters.
-synth::SequenceOptions MakeSequence(const ParamMap& p, DatasetLayout layout, const std::string& name,
-                                    size_t k, uint64_t seed) {
+synth::SequenceOptions MakeSequence(const ParamMap& p, DatasetLayout layout,
+                                    const std::string& name, size_t k, uint64_t seed) {
   synth::SequenceOptions s;
   s.name = name;
   const auto cats = synth::LayoutCategories(layout);
@@ -158,7 +198,7 @@ synth::SequenceOptions MakeSequence(const ParamMap& p, DatasetLayout layout, con
 
 std::vector<Mesh> LoadDecor(const ParamMap& p, std::vector<std::string>* used) {
   std::vector<Mesh> out;
-  const std::string dir = FindDir(p.at("meshes_dir").as_string());
+  const std::string dir = ResolveDataPath(p.at("meshes_dir").as_string());
   const size_t max_faces = static_cast<size_t>(p.at("decor_max_faces").as_int());
   for (const Value& v : p.at("decor_meshes").as_list()) {
     const std::string path = (fs::path(dir) / (v.as_string() + ".off")).string();
@@ -195,8 +235,10 @@ SequenceResult WriteSequence(const synth::SequenceGenerator& gen, DatasetLayout 
     for (size_t i = 0; i < n; ++i) {
       const std::string& l = gen.poses()[i].label;
       auto it = first_run.find(l);
-      if (it == first_run.end()) first_run[l] = {i, i + 1};
-      else if (it->second.second == i) it->second.second = i + 1;
+      if (it == first_run.end())
+        first_run[l] = {i, i + 1};
+      else if (it->second.second == i)
+        it->second.second = i + 1;
     }
     for (const auto& [l, r] : first_run) sheet_frame[l] = (r.first + r.second) / 2;
   }
@@ -212,21 +254,26 @@ SequenceResult WriteSequence(const synth::SequenceGenerator& gen, DatasetLayout 
       colour = synth::ColourCodeDepth(f.depth_mm);
       imageclef::WritePng(join(imageclef::ExpandPattern(pat.depth, seq, num, pat.digits)), colour);
       if (raw && !pat.raw_depth.empty())
-        imageclef::WritePng16(join(imageclef::ExpandPattern(pat.raw_depth, seq, num, pat.digits)), f.depth_mm);
+        imageclef::WritePng16(join(imageclef::ExpandPattern(pat.raw_depth, seq, num, pat.digits)),
+                              f.depth_mm);
     } else {
-      const PointCloud c = synth::DepthToOrganisedCloud(f.depth_mm, f.rgb, gen.options().kinect.camera);
-      imageclef::WriteCloud2013(join(imageclef::ExpandPattern(pat.cloud, seq, num, pat.digits)), c, compressed);
+      const PointCloud c =
+          synth::DepthToOrganisedCloud(f.depth_mm, f.rgb, gen.options().kinect.camera);
+      imageclef::WriteCloud2013(join(imageclef::ExpandPattern(pat.cloud, seq, num, pat.digits)), c,
+                                compressed);
     }
     gt[f.index] = {fs::path(visual).filename().string(), f.label};
     const Eigen::Vector3d tr = f.T_world_camera.translation();
     const Eigen::Vector3d fwd = f.T_world_camera.linear().col(2);
     char line[256];
-    std::snprintf(line, sizeof line, "%05d %s %.3f %.3f %.3f %.2f %.4f\n", num, f.label.c_str(), tr.x(),
-                  tr.y(), tr.z(), std::atan2(fwd.y(), fwd.x()) * 180.0 / 3.14159265358979, f.exposure_gain);
+    std::snprintf(line, sizeof line, "%05d %s %.3f %.3f %.3f %.2f %.4f\n", num, f.label.c_str(),
+                  tr.x(), tr.y(), tr.z(), std::atan2(fwd.y(), fwd.x()) * 180.0 / 3.14159265358979,
+                  f.exposure_gain);
     pose_lines[f.index] = line;
     const auto it = sheet_frame.find(f.label);
     if (p.at("contact_sheet").as_bool() && it != sheet_frame.end() && it->second == f.index) {
-      imageclef::SheetRow row{f.label, f.rgb, colour.empty() ? synth::ColourCodeDepth(f.depth_mm) : colour};
+      imageclef::SheetRow row{f.label, f.rgb,
+                              colour.empty() ? synth::ColourCodeDepth(f.depth_mm) : colour};
       std::lock_guard<std::mutex> lock(mu);
       sheet[f.label] = std::move(row);
     }
@@ -237,7 +284,8 @@ SequenceResult WriteSequence(const synth::SequenceGenerator& gen, DatasetLayout 
   for (const auto& [img, label] : gt) ++r.per_label[label];
   WriteFileAtomic(join(imageclef::ExpandPattern(pat.labels, seq, 0, pat.digits)),
                   imageclef::FormatGroundTruth(gt));
-  std::string poses = "# frame label x y z yaw_deg exposure_gain (world: x east, y north, z up, m)\n";
+  std::string poses =
+      "# frame label x y z yaw_deg exposure_gain (world: x east, y north, z up, m)\n";
   for (const auto& l : pose_lines) poses += l;
   WriteFileAtomic(join(seq + "/poses.txt"), poses);
   if (p.at("contact_sheet").as_bool()) {
@@ -246,10 +294,11 @@ SequenceResult WriteSequence(const synth::SequenceGenerator& gen, DatasetLayout 
       const auto it = sheet.find(c.label);
       if (it != sheet.end()) rows.push_back(it->second);
     }
-    imageclef::WriteContactSheet(join("contact_" + seq + ".png"),
-                                 StrCat(synth::DatasetLayoutName(layout), " synthetic, ", seq,
-                                        " (", synth::LightingConditionName(gen.options().lighting.condition), ")"),
-                                 rows);
+    imageclef::WriteContactSheet(
+        join("contact_" + seq + ".png"),
+        StrCat(synth::DatasetLayoutName(layout), " synthetic, ", seq, " (",
+               synth::LightingConditionName(gen.options().lighting.condition), ")"),
+        rows);
   }
   return r;
 }
@@ -263,12 +312,14 @@ void KeepFreedMemory() {
 
 int RunRooms(const DataCommandArgs& args) {
   KeepFreedMemory();
-  const ConfigNode node = args.config_path.empty() ? ConfigNode{} : LoadConfigFile(args.config_path);
+  const ConfigNode node =
+      args.config_path.empty() ? ConfigNode{} : LoadConfigFile(args.config_path);
   const ParamMap p = ResolveFlatConfig(node, RoomsSpecs(), args.overrides);
   const std::string where = args.config_path.empty() ? "<defaults>" : args.config_path;
   const DatasetLayout layout = synth::DatasetLayoutFromName(p.at("layout").as_string());
-  const imageclef::Edition edition =
-      layout == DatasetLayout::kImageClef2012 ? imageclef::Edition::k2012 : imageclef::Edition::k2013;
+  const imageclef::Edition edition = layout == DatasetLayout::kImageClef2012
+                                         ? imageclef::Edition::k2012
+                                         : imageclef::Edition::k2013;
   std::vector<std::string> seqs;
   for (const Value& v : p.at("sequences").as_list()) seqs.push_back(v.as_string());
   std::vector<std::string> layout_seqs;
@@ -312,8 +363,8 @@ int RunRooms(const DataCommandArgs& args) {
       const auto it = r.per_label.find(c.label);
       summary += StrCat(seqs[k], ",", c.label, ",", it == r.per_label.end() ? 0 : it->second, "\n");
     }
-    std::printf("rooms: %s: %zu frames (%s, %zu triangles) in %.1f s, %.1f frames/s\n", seqs[k].c_str(),
-                r.frames, synth::LightingConditionName(so.lighting.condition),
+    std::printf("rooms: %s: %zu frames (%s, %zu triangles) in %.1f s, %.1f frames/s\n",
+                seqs[k].c_str(), r.frames, synth::LightingConditionName(so.lighting.condition),
                 gen.scene().triangle_count(), r.seconds, r.frames / std::max(1e-9, r.seconds));
     std::fflush(stdout);
   }
@@ -327,13 +378,15 @@ int RunRooms(const DataCommandArgs& args) {
                       }() +
                       "\n");
   WriteFileAtomic((fs::path(out) / "frames.csv").string(), summary);
-  std::printf("rooms: wrote %zu frames to %s in %.1f s\n", total_frames, out.c_str(), total.Seconds());
+  std::printf("rooms: wrote %zu frames to %s in %.1f s\n", total_frames, out.c_str(),
+              total.Seconds());
   return 0;
 }
 
-HRIBENCH_REGISTER(RegisterDataCommand(
-    {"rooms", "synthetic RobotVision@ImageCLEF 2012/2013 RGB-D sequences (configs/datasets/imageclef201*-synth*.yaml)",
-     RunRooms}));
+HRIBENCH_REGISTER(RegisterDataCommand({"rooms",
+                                       "synthetic RobotVision@ImageCLEF 2012/2013 RGB-D sequences "
+                                       "(configs/datasets/imageclef201*-synth*.yaml)",
+                                       RunRooms}));
 
 // ------------------------------------------------------------------------------- bench rooms
 
@@ -398,9 +451,9 @@ void RoomsBench(BenchContext& ctx) {
   }
 }
 
-HRIBENCH_REGISTER(RegisterBench({"rooms",
-                                 "640x480 RGB-D frames/s of the ImageCLEF-style generator (target >= 30 on 2 cores)",
-                                 RoomsBench}));
+HRIBENCH_REGISTER(RegisterBench(
+    {"rooms", "640x480 RGB-D frames/s of the ImageCLEF-style generator (target >= 30 on 2 cores)",
+     RoomsBench}));
 
 }  // namespace
 }  // namespace hribench::exp

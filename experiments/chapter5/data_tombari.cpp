@@ -17,6 +17,7 @@
 #include "core/util/timer.h"
 #include "experiments/harness/config.h"
 #include "experiments/harness/experiment.h"
+#include "experiments/harness/home.h"
 
 namespace hribench::exp {
 namespace {
@@ -156,12 +157,6 @@ std::vector<ParamSpec> TombariSpecs() {
 }
 #pragma GCC diagnostic pop
 
-std::string FindMeshDir(const std::string& dir) {
-  if (fs::path(dir).is_absolute() || fs::is_directory(dir)) return dir;
-  const std::string alt = (fs::path(HRIBENCH_SOURCE_DIR) / dir).string();
-  return fs::is_directory(alt) ? alt : dir;
-}
-
 std::string FindModel(const std::string& dir, const std::string& stem) {
   for (const char* ext : {".off", ".ply"}) {
     const std::string p = (fs::path(dir) / (stem + ext)).string();
@@ -178,7 +173,7 @@ int RunTombari(const DataCommandArgs& args) {
   const auto real = [&](const char* k) { return p.at(k).as_real(); };
   const auto integer = [&](const char* k) { return static_cast<int>(p.at(k).as_int()); };
   TombariOptions o;
-  const std::string mesh_dir = FindMeshDir(p.at("meshes_dir").as_string());
+  const std::string mesh_dir = ResolveDataPath(p.at("meshes_dir").as_string());
   for (const auto& m : p.at("models").as_list())
     o.model_paths.push_back(FindModel(mesh_dir, m.as_string()));
   o.datasets.clear();
@@ -249,7 +244,7 @@ double ThreadCpuMs() {
 
 void RenderBench(BenchContext& ctx) {
   TombariOptions o;
-  const std::string dir = FindMeshDir("data/meshes");
+  const std::string dir = ResolveDataPath("data/meshes");
   for (const char* m : {"bunny00", "armadillo", "ChineseDragon-10kv", "man", "lion", "camel"}) {
     o.model_paths.push_back(FindModel(dir, m));
   }

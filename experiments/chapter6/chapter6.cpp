@@ -24,6 +24,7 @@
 #include "core/util/hash.h"
 #include "core/util/timer.h"
 #include "experiments/harness/experiment.h"
+#include "experiments/harness/home.h"
 
 namespace hribench::exp {
 namespace {
@@ -82,12 +83,6 @@ std::string Slug(std::string s) {
   for (char& c : s)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
   return s;
-}
-
-std::string FindRoot(const std::string& root) {
-  if (fs::path(root).is_absolute() || fs::is_directory(root)) return root;
-  const std::string alt = (fs::path(HRIBENCH_SOURCE_DIR) / root).string();
-  return fs::is_directory(alt) ? alt : root;
 }
 
 class Chapter6Experiment : public Experiment {
@@ -215,7 +210,7 @@ class Chapter6Experiment : public Experiment {
   }
 
   nlohmann::json RunJob(JobContext& ctx) const override {
-    const std::string root = FindRoot(ctx.Str("dataset.root"));
+    const std::string root = ResolveDataPath(ctx.Str("dataset.root"));
     if (!fs::is_directory(root))
       throw Error(StrCat("dataset.root: '", ctx.Str("dataset.root"),
                          "' is not a folder (expected HuRIC 2.1's English folder, with one "
@@ -286,10 +281,8 @@ class Chapter6Experiment : public Experiment {
     const std::string tag = asr == "gold" ? asr
                                           : StrCat(asr, "-", ctx.Str("dataset.voice"), "-",
                                                    ctx.Str("dataset.condition"));
-    WriteFileAtomic(
-        (fs::path(ctx.run_dir()) / StrCat("cfr-", corpus.name, "-", Slug(tag), "-", nlu, ".tsv"))
-            .string(),
-        listing);
+    // Into the result (written by Aggregate), so a rerun from the cache has the listing too.
+    const std::string listing_file = StrCat("cfr-", corpus.name, "-", Slug(tag), "-", nlu, ".tsv");
     // Time per utterance: the whole test set parsed timing_repeats times.
     const int64_t repeats = ctx.Int("params.timing_repeats");
     Timer t;
@@ -313,6 +306,7 @@ class Chapter6Experiment : public Experiment {
                          {"gold", prf.gold},
                          {"tp_head", h.arg_classes.at(k).tp}});
     return {{"corpus", corpus.name},
+            {"cfr_listing", {{"file", listing_file}, {"text", listing}}},
             {"subset", corpus.subset},
             {"trained_on", trained_on},
             {"training_commands", train.size()},
@@ -353,7 +347,7 @@ class Chapter6Experiment : public Experiment {
   std::tuple<std::vector<std::vector<std::string>>, double, double> Decode(
       JobContext& ctx, const ThesisCorpus& corpus, const std::vector<const HuricCommand*>& test,
       const std::vector<HuricCommand>& train, const std::string& asr) const {
-    const std::string manifest = FindRoot(ctx.Str("dataset.speech_manifest"));
+    const std::string manifest = ResolveDataPath(ctx.Str("dataset.speech_manifest"));
     const std::string voice = ctx.Str("dataset.voice"), condition = ctx.Str("dataset.condition");
     std::map<std::string, const SpeechItem*> by_id;
     const std::vector<SpeechItem> items = ReadManifest(manifest);
@@ -416,6 +410,10 @@ class Chapter6Experiment : public Experiment {
 
   AggregateOutput Aggregate(const std::vector<JobOutcome>& jobs) const override {
     AggregateOutput out;
+    for (const auto& j : jobs)
+      if (j.ok && j.result.contains("cfr_listing"))
+        out.files[j.result["cfr_listing"]["file"].get<std::string>()] =
+            j.result["cfr_listing"]["text"].get<std::string>();
     const std::vector<std::string> corpora = {"RC", "GG", "S4R"};
     // Table 6.1 from the first finished job of each corpus.
     std::map<std::string, nlohmann::json> stats;

@@ -75,6 +75,9 @@ TEST_CASE("chapter6 end to end on gold transcriptions") {
                                 "/c1 --out " + d.path + "/r3");
   REQUIRE(c.code == 0);
   CHECK(ReadFile(d.path + "/r3/tables/table_6_3_nlu_acc_agc.csv") == t63);
+  // ... and the same per-utterance listing, though no job ran.
+  CHECK(ReadFile(d.path + "/r3/cfr-RC-gold-ursus.tsv") ==
+        ReadFile(d.path + "/r1/cfr-RC-gold-ursus.tsv"));
   // Bad values are config errors naming the key.
   auto e = testing::RunHribench("run " + d.path + "/c6.yaml dataset.corpus=XX --dry-run");
   CHECK(e.code == 2);

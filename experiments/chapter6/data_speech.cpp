@@ -19,6 +19,7 @@
 #include "core/util/hash.h"
 #include "experiments/harness/config.h"
 #include "experiments/harness/experiment.h"
+#include "experiments/harness/home.h"
 
 extern char** environ;
 
@@ -127,8 +128,7 @@ int RunSpeech(const DataCommandArgs& args) {
       args.config_path.empty() ? ConfigNode{} : LoadConfigFile(args.config_path);
   const ParamMap p = ResolveFlatConfig(node, SpeechSpecs(), args.overrides);
   std::string root = p.at("root").as_string();
-  if (!fs::is_directory(root) && fs::is_directory(fs::path(HRIBENCH_SOURCE_DIR) / root))
-    root = (fs::path(HRIBENCH_SOURCE_DIR) / root).string();
+  root = ResolveDataPath(root);
   const std::string out = args.out_dir.empty() ? p.at("out").as_string() : args.out_dir;
   const auto max_utt = static_cast<size_t>(p.at("max_utterances").as_int());
   const uint64_t seed = static_cast<uint64_t>(p.at("seed").as_int());

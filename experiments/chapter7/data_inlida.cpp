@@ -14,6 +14,7 @@
 #include "core/util/timer.h"
 #include "experiments/harness/config.h"
 #include "experiments/harness/experiment.h"
+#include "experiments/harness/home.h"
 
 namespace hribench::exp {
 namespace {
@@ -93,12 +94,6 @@ std::vector<ParamSpec> InlidaSpecs() {
 }
 #pragma GCC diagnostic pop
 
-std::string FindDir(const std::string& dir) {
-  if (fs::path(dir).is_absolute() || fs::is_directory(dir)) return dir;
-  const std::string alt = (fs::path(HRIBENCH_SOURCE_DIR) / dir).string();
-  return fs::is_directory(alt) ? alt : dir;
-}
-
 std::string FindMesh(const std::string& dir, const std::string& stem) {
   for (const char* ext : {".off", ".ply"}) {
     const std::string p = (fs::path(dir) / (stem + ext)).string();
@@ -116,7 +111,7 @@ int RunInlida(const DataCommandArgs& args) {
   const auto real = [&](const char* k) { return p.at(k).as_real(); };
   InlidaOptions o;
   o.person_mesh_path =
-      FindMesh(FindDir(p.at("meshes_dir").as_string()), p.at("person_mesh").as_string());
+      FindMesh(ResolveDataPath(p.at("meshes_dir").as_string()), p.at("person_mesh").as_string());
   const auto table = synth::InlidaTable71();
   o.sequences.clear();
   for (const auto& v : p.at("sequences").as_list()) {
@@ -163,7 +158,7 @@ HRIBENCH_REGISTER(RegisterDataCommand(
 // Per-frame cost of the simulator: instance transforms of 7 people + commit of the top level +
 // one 16 x 1800 scan, against a full rebuild of the same scene with the people as plain meshes.
 void LidarBench(BenchContext& ctx) {
-  const std::string mesh = FindMesh(FindDir("data/meshes"), "man");
+  const std::string mesh = FindMesh(ResolveDataPath("data/meshes"), "man");
   Mesh man = cloud::ReadMesh(mesh).mesh;
   synth::LidarScene scene;
   scene.AddStaticMesh(synth::MakeBox({-8.2f, -6.2f, -0.2f}, {8.2f, 6.2f, 0.f}));

@@ -8,9 +8,8 @@ list(REMOVE_ITEM harness_srcs ${harness_tests})
 add_library(hribench_harness OBJECT ${harness_srcs})
 target_link_libraries(hribench_harness PUBLIC hribench_core_util yaml-cpp
                       nlohmann_json::nlohmann_json)
-target_compile_definitions(hribench_harness PRIVATE ${HRIBENCH_SOURCE_DIR_DEF})
 # The commit only where provenance reads it: a new commit recompiles one file, not the folder.
-set_source_files_properties(runner.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(provenance.cpp PROPERTIES COMPILE_DEFINITIONS
   "HRIBENCH_GIT_COMMIT=\"${HRIBENCH_GIT_COMMIT}\";HRIBENCH_VERSION=\"${PROJECT_VERSION}\"")
 hribench_target_options(hribench_harness)
 foreach(t ${harness_tests})
@@ -18,3 +17,6 @@ foreach(t ${harness_tests})
   hribench_add_test(${tn} SOURCES ${t} LIBS hribench_harness)
   add_dependencies(${tn} hribench)
 endforeach()
+# A build-tree binary finds the source tree (configs, reference tables, third_party) through
+# this file beside it (harness/home.h); an installed one through ../share/hribench.
+file(WRITE ${CMAKE_BINARY_DIR}/hribench-home "${CMAKE_SOURCE_DIR}\n")

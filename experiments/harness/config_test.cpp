@@ -82,11 +82,11 @@ TEST_CASE("Command-line overrides set and sweep, cartesian with the config's swe
 
 TEST_CASE("An override whose value starts with '{' is a string, not a YAML mapping") {
   ConfigDir d;
-  const auto p = d.Write("c5.yaml", "experiment: chapter5\ndataset:\n  root: data/x\n");
-  Plan plan = MakePlan(p, {"dataset.layout.config_scene_file={dir}/{stem}{ext}"});
-  CHECK(plan.base.at("dataset.layout.config_scene_file").as_string() == "{dir}/{stem}{ext}");
-  Plan quoted = MakePlan(p, {"dataset.layout.config_scene_file='{stem}.ini'"});
-  CHECK(quoted.base.at("dataset.layout.config_scene_file").as_string() == "{stem}.ini");
+  const auto p = d.Write("c5.yaml", "experiment: toy\n");
+  Plan plan = MakePlan(p, {"dataset.name={dir}/{stem}{ext}"});
+  CHECK(plan.base.at("dataset.name").as_string() == "{dir}/{stem}{ext}");
+  Plan quoted = MakePlan(p, {"dataset.name='{stem}.ini'"});
+  CHECK(quoted.base.at("dataset.name").as_string() == "{stem}.ini");
 }
 
 TEST_CASE("Config messages: include chains, directories, articles, non-finite numbers") {

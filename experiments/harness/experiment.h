@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -126,6 +127,9 @@ struct JobOutcome {
 
 // What aggregation produces: tables, plots and prose for the report.
 struct AggregateOutput {
+  // Further files for the run folder, {relative path: bytes} (e.g. per-utterance listings).
+  // Built from the jobs' results, so a run whose jobs all come from the cache has them too.
+  std::map<std::string, std::string> files;
   std::vector<Table> tables;
   std::vector<Plot> plots;
   // Markdown paragraphs for the report (e.g. which thesis claims hold on our data).

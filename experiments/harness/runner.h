@@ -1,11 +1,7 @@
 // The sweep runner: config -> validated plan -> grid of jobs -> cached execution -> aggregation ->
 // tables, plots, report and provenance in a run folder.
 //
-// Cache layout (shared between runs and jobs; safe for concurrent runners and Slurm tasks):
-//   <cache>/jobs/<experiment>/<hh>/<hash>.json    one result record per job (atomic write)
-//   <cache>/stages/<stage>/<hh>/<key>.bin         stage artifact bytes (atomic write)
-//   <cache>/stages/<stage>/<hh>/<key>.json        its metadata, written after the bytes
-//   <cache>/locks/...                             flock files: one computation per key
+// Cache and run-folder paths: cache.h.
 #pragma once
 
 #include <memory>
@@ -13,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/harness/cache.h"
 #include "experiments/harness/config.h"
 #include "experiments/harness/experiment.h"
 
@@ -61,18 +58,14 @@ struct Plan {
 // Loads and validates; throws ConfigError (FILE:LINE:COL: message) on any problem.
 Plan MakePlan(const std::string& config_path, const std::vector<std::string>& overrides);
 
-// The cache folder for options (flag, $HRIBENCH_CACHE, or <repo>/results/cache).
-std::string ResolveCacheDir(const std::string& flag);
-
-// Path of a job's result record in the cache.
-std::string JobResultPath(const std::string& cache_dir, const std::string& experiment,
-                          const std::string& hash);
 // Reads and validates a job result record; false if missing or invalid (then it is recomputed):
 // its checksum (a hand-edited or damaged record is warned about), its job hash, and the files
 // the job read (stat first, rehashed only when size, mtime or inode changed). `why` receives the
 // reason a present record is not used ("2 of its 14 input files changed (/abs/path)").
 bool ReadJobResult(const std::string& path, const std::string& hash, nlohmann::json* record,
                    std::string* why = nullptr);
+// True when the job's result record is in the cache and validates (ReadJobResult).
+bool JobDone(const std::string& cache_dir, const std::string& experiment, const std::string& hash);
 
 // Runs one job in this process (used by the local executor and by Slurm tasks). Writes the
 // result record atomically; returns true on success. `log_path` receives the job's log.

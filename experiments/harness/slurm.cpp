@@ -1,9 +1,6 @@
 #include "experiments/harness/slurm.h"
 
-#include <fcntl.h>
-#include <poll.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -22,6 +19,10 @@
 #include "core/util/error.h"
 #include "core/util/fs.h"
 #include "core/util/hash.h"
+#include "experiments/harness/cache.h"
+#include "experiments/harness/json_fields.h"
+#include "experiments/harness/process.h"
+#include "experiments/harness/text.h"
 
 namespace hribench::exp {
 
@@ -29,98 +30,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kManifestFormat = "hribench-slurm-manifest/1";
-
-std::string Hex12(const std::string& h) { return h.substr(0, 12); }
-
 std::string Absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
-
-std::string ShellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string IsoNow() {
-  const std::time_t tt = std::time(nullptr);
-  std::tm tm;
-  gmtime_r(&tt, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
-std::string Trim(std::string s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
-  size_t i = 0;
-  while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
-  return s.substr(i);
-}
-
-// Runs argv (PATH lookup), stdin from /dev/null; captures stdout and stderr separately.
-struct ProcResult {
-  int code = -1;  // exit status; 127 when the program could not be started
-  std::string out, err;
-};
-ProcResult RunProcess(const std::vector<std::string>& argv) {
-  int out_pipe[2], err_pipe[2];
-  HRIBENCH_CHECK(::pipe2(out_pipe, O_CLOEXEC) == 0);
-  HRIBENCH_CHECK(::pipe2(err_pipe, O_CLOEXEC) == 0);
-  const pid_t pid = ::fork();
-  HRIBENCH_CHECK_MSG(pid >= 0, "fork: ", std::strerror(errno));
-  if (pid == 0) {
-    const int devnull = ::open("/dev/null", O_RDONLY);
-    if (devnull >= 0) ::dup2(devnull, 0);
-    ::dup2(out_pipe[1], 1);
-    ::dup2(err_pipe[1], 2);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    ::execvp(args[0], args.data());
-    const std::string msg = StrCat("cannot run ", argv[0], ": ", std::strerror(errno), "\n");
-    (void)!::write(2, msg.data(), msg.size());
-    ::_exit(127);
-  }
-  ::close(out_pipe[1]);
-  ::close(err_pipe[1]);
-  ProcResult r;
-  pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
-  std::string* bufs[2] = {&r.out, &r.err};
-  int open_fds = 2;
-  while (open_fds > 0) {
-    if (::poll(fds, 2, -1) < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    for (int i = 0; i < 2; ++i) {
-      if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      char buf[4096];
-      const ssize_t n = ::read(fds[i].fd, buf, sizeof(buf));
-      if (n > 0) {
-        bufs[i]->append(buf, static_cast<size_t>(n));
-      } else if (n == 0 || errno != EINTR) {
-        ::close(fds[i].fd);
-        fds[i].fd = -1;
-        --open_fds;
-      }
-    }
-  }
-  int st = 0;
-  while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
-  }
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
-  return r;
-}
-
-std::string Join(const std::vector<std::string>& v, const std::string& sep) {
-  std::string s;
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
-  return s;
-}
 
 // Runs a Slurm client command; throws naming the command and its stderr when it fails.
 std::string SlurmCommand(const std::vector<std::string>& argv) {
-  const ProcResult r = RunProcess(argv);
+  const ProcessResult r = RunProcess(argv);
   if (r.code == 127)
     throw Error(StrCat(argv[0],
                        " not found: is this a Slurm submit host? (scripts/setup.sh "
@@ -131,62 +45,7 @@ std::string SlurmCommand(const std::vector<std::string>& argv) {
   return r.out;
 }
 
-nlohmann::json ParamsJson(const ParamMap& m) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const auto& [k, v] : m) j[k] = v.Canonical();
-  return j;
-}
-
-// Stage artifact metadata in the cache (layout documented in runner.h).
-bool StageCached(const std::string& cache, const StageSpec& spec) {
-  const std::string key = spec.Key();
-  const std::string base = StrCat(cache, "/stages/", spec.name, "/", key.substr(0, 2), "/", key);
-  return FileExists(base + ".json") && FileExists(base + ".bin");
-}
-
-bool JobDone(const std::string& cache, const std::string& experiment, const std::string& hash) {
-  nlohmann::json rec;
-  return ReadJobResult(JobResultPath(cache, experiment, hash), hash, &rec);
-}
-
-std::string JobLogPath(const std::string& run_dir, const std::string& hash) {
-  return StrCat(run_dir, "/logs/", Hex12(hash), ".log");
-}
-
 std::string SlurmDir(const std::string& run_dir) { return run_dir + "/slurm"; }
-
-// --- manifest field access with errors naming the file and the field ---------------------------
-
-const nlohmann::json& Field(const nlohmann::json& j, const std::string& key,
-                            const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) throw Error(StrCat(where, ": missing field '", key, "'"));
-  return j.at(key);
-}
-std::string StrField(const nlohmann::json& j, const std::string& key, const std::string& where) {
-  const auto& v = Field(j, key, where);
-  if (!v.is_string())
-    throw Error(StrCat(where, ": field '", key, "': expected a string, got ", v.type_name()));
-  return v.get<std::string>();
-}
-uint64_t UIntField(const nlohmann::json& j, const std::string& key, const std::string& where) {
-  const auto& v = Field(j, key, where);
-  if (!v.is_number_integer() || v.get<int64_t>() < 0)
-    throw Error(
-        StrCat(where, ": field '", key, "': expected a non-negative integer, got ", v.dump()));
-  return v.get<uint64_t>();
-}
-std::vector<std::string> StrListField(const nlohmann::json& j, const std::string& key,
-                                      const std::string& where) {
-  const auto& v = Field(j, key, where);
-  if (!v.is_array()) throw Error(StrCat(where, ": field '", key, "': expected a list of strings"));
-  std::vector<std::string> out;
-  for (size_t i = 0; i < v.size(); ++i) {
-    if (!v[i].is_string())
-      throw Error(StrCat(where, ": field '", key, "[", i, "]': expected a string"));
-    out.push_back(v[i].get<std::string>());
-  }
-  return out;
-}
 
 // The plan a task rebuilds from the resolved config; checked against the manifest. Enters the
 // manifest's working folder first (sbatch --chdir does too; this covers running a task by hand).
@@ -304,7 +163,7 @@ std::string ExpandLog(const std::string& pattern, const std::string& job_id, siz
 // Throws when squeue fails for another reason than the jobs having left the controller.
 std::map<std::string, std::string> QueryQueue(const std::vector<std::string>& ids) {
   if (ids.empty()) return {};
-  const ProcResult r = RunProcess({"squeue", "-h", "-r", "-o", "%i %T", "-j", Join(ids, ",")});
+  const ProcessResult r = RunProcess({"squeue", "-h", "-r", "-o", "%i %T", "-j", Join(ids, ",")});
   if (r.code == 0) return ParseSqueue(r.out);
   if (r.err.find("Invalid job id") != std::string::npos) return ParseSqueue(r.out);
   if (r.code == 127) throw Error("squeue not found: is this a Slurm submit host?");
@@ -318,18 +177,6 @@ std::vector<std::string> SubmittedIds(const Submission& s) {
   return ids;
 }
 
-std::string SweptText(const Plan& plan, size_t job_index) {
-  const Job& job = plan.jobs[job_index];
-  std::string s;
-  for (const auto& k : plan.sweep_keys) {
-    auto it = job.params.find(k);
-    if (it == job.params.end()) continue;
-    s += (s.empty() ? "" : " ") + (k.rfind("params.", 0) == 0 ? k.substr(7) : k) + "=" +
-         it->second.ToString();
-  }
-  return s;
-}
-
 std::string ParamsText(const nlohmann::json& params, const std::vector<std::string>& keys) {
   std::string s;
   for (const auto& k : keys) {
@@ -341,207 +188,6 @@ std::string ParamsText(const nlohmann::json& params, const std::vector<std::stri
 }
 
 }  // namespace
-
-void CheckSlurmOptions(const SlurmOptions& o) {
-  // sbatch --time: M, M:S, H:M:S, D-H, D-H:M, D-H:M:S; "UNLIMITED"/"INFINITE" too.
-  static const std::regex time_re(R"((\d+-)?\d+(:\d+){0,2}|UNLIMITED|INFINITE|unlimited|infinite)");
-  if (!o.time.empty() &&
-      (!std::regex_match(o.time, time_re) || (o.time.find('-') == std::string::npos &&
-                                              std::count(o.time.begin(), o.time.end(), ':') > 2)))
-    throw ConfigError(StrCat("<command line>: --time '", o.time,
-                             "': expected minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS"));
-  static const std::regex mem_re(R"(\d+[KMGTkmgt]?)");
-  if (!o.mem.empty() && !std::regex_match(o.mem, mem_re))
-    throw ConfigError(StrCat("<command line>: --mem '", o.mem,
-                             "': expected a size in megabytes or with a K, M, G or T suffix (4G)"));
-  if (o.partition.find_first_of(" \t\n") != std::string::npos)
-    throw ConfigError(StrCat("<command line>: --partition '", o.partition,
-                             "': expected a partition name (no spaces; several: a,b)"));
-}
-
-const char* SlurmTaskKindName(SlurmTask::Kind kind) {
-  return kind == SlurmTask::Kind::kStage ? "stage" : "job";
-}
-
-nlohmann::json ManifestToJson(const SlurmManifest& m) {
-  nlohmann::json tasks = nlohmann::json::array();
-  for (const auto& t : m.tasks)
-    tasks.push_back({{"kind", SlurmTaskKindName(t.kind)},
-                     {"job_index", t.job_index},
-                     {"hash", t.hash},
-                     {"params", t.params},
-                     {"stages", t.stages}});
-  return {{"format", kManifestFormat},
-          {"experiment", m.experiment},
-          {"config", m.config},
-          {"config_name", m.config_name},
-          {"overrides", m.overrides},
-          {"resolved_config", m.resolved_config},
-          {"resolved_sha256", m.resolved_sha256},
-          {"cache", m.cache},
-          {"run_dir", m.run_dir},
-          {"hribench", m.hribench},
-          {"workdir", m.workdir},
-          {"threads", m.threads},
-          {"all_jobs", m.all_jobs},
-          {"tasks", tasks}};
-}
-
-SlurmManifest ManifestFromJson(const nlohmann::json& j, const std::string& path) {
-  SlurmManifest m;
-  m.path = path;
-  const std::string format = StrField(j, "format", path);
-  if (format != kManifestFormat)
-    throw Error(
-        StrCat(path, ": field 'format': expected '", kManifestFormat, "', got '", format, "'"));
-  m.experiment = StrField(j, "experiment", path);
-  m.config = StrField(j, "config", path);
-  m.config_name = StrField(j, "config_name", path);
-  m.overrides = StrListField(j, "overrides", path);
-  m.resolved_config = StrField(j, "resolved_config", path);
-  m.resolved_sha256 = StrField(j, "resolved_sha256", path);
-  m.cache = StrField(j, "cache", path);
-  m.run_dir = StrField(j, "run_dir", path);
-  m.hribench = StrField(j, "hribench", path);
-  m.workdir = StrField(j, "workdir", path);
-  for (const char* key : {"resolved_config", "cache", "run_dir", "hribench", "workdir"}) {
-    const std::string v = j.at(key).get<std::string>();
-    if (v.empty() || v[0] != '/')
-      throw Error(StrCat(path, ": field '", key, "': expected an absolute path, got '", v, "'"));
-  }
-  const uint64_t threads = UIntField(j, "threads", path);
-  if (threads < 1 || threads > 4096)
-    throw Error(StrCat(path, ": field 'threads': expected 1..4096, got ", threads));
-  m.threads = static_cast<int>(threads);
-  m.all_jobs = StrListField(j, "all_jobs", path);
-  const auto& tasks = Field(j, "tasks", path);
-  if (!tasks.is_array()) throw Error(StrCat(path, ": field 'tasks': expected a list"));
-  bool seen_job = false;
-  for (size_t i = 0; i < tasks.size(); ++i) {
-    const std::string where = StrCat(path, ": tasks[", i, "]");
-    SlurmTask t;
-    const std::string kind = StrField(tasks[i], "kind", where);
-    if (kind == "stage") {
-      t.kind = SlurmTask::Kind::kStage;
-      if (seen_job) throw Error(StrCat(where, ": stage task after a job task (stages come first)"));
-    } else if (kind == "job") {
-      t.kind = SlurmTask::Kind::kJob;
-      seen_job = true;
-    } else {
-      throw Error(StrCat(where, ": field 'kind': expected stage or job, got '", kind, "'"));
-    }
-    t.job_index = UIntField(tasks[i], "job_index", where);
-    t.hash = StrField(tasks[i], "hash", where);
-    if (t.job_index >= m.all_jobs.size() || m.all_jobs[t.job_index] != t.hash)
-      throw Error(StrCat(where, ": field 'hash' ", t.hash, " is not job ", t.job_index,
-                         " of 'all_jobs' (", m.all_jobs.size(), " jobs)"));
-    t.params = Field(tasks[i], "params", where);
-    if (!t.params.is_object()) throw Error(StrCat(where, ": field 'params': expected an object"));
-    for (const auto& [k, v] : t.params.items())
-      if (!v.is_string())
-        throw Error(StrCat(where, ": field 'params." + k + "': expected a canonical string"));
-    t.stages = StrListField(tasks[i], "stages", where);
-    m.tasks.push_back(std::move(t));
-  }
-  return m;
-}
-
-SlurmManifest ReadManifest(const std::string& path) {
-  if (!FileExists(path)) throw Error(StrCat(path, ": manifest not found"));
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(ReadFile(path));
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(StrCat(path, ": manifest is not valid JSON: ", e.what()));
-  }
-  return ManifestFromJson(j, path);
-}
-
-std::vector<ArrayChunk> ChunkTasks(size_t n_stage, size_t n_job, long max_array_size) {
-  HRIBENCH_CHECK_MSG(max_array_size >= 1, "MaxArraySize must be positive: ", max_array_size);
-  const size_t size = static_cast<size_t>(max_array_size);
-  std::vector<ArrayChunk> chunks;
-  auto add = [&](SlurmTask::Kind kind, size_t begin, size_t n) {
-    int c = 0;
-    for (size_t off = 0; off < n; off += size)
-      chunks.push_back({kind, begin + off, std::min(size, n - off), c++});
-  };
-  add(SlurmTask::Kind::kStage, 0, n_stage);
-  add(SlurmTask::Kind::kJob, n_stage, n_job);
-  return chunks;
-}
-
-std::string ArraySpec(size_t count, int max_parallel) {
-  HRIBENCH_CHECK(count >= 1);
-  std::string s = StrCat("0-", count - 1);
-  if (max_parallel > 0) s += StrCat("%", max_parallel);
-  return s;
-}
-
-long ParseMaxArraySize(const std::string& text) {
-  size_t pos = 0;
-  while (pos < text.size()) {
-    size_t nl = text.find('\n', pos);
-    if (nl == std::string::npos) nl = text.size();
-    const std::string line = text.substr(pos, nl - pos);
-    pos = nl + 1;
-    const size_t eq = line.find('=');
-    if (eq == std::string::npos || Trim(line.substr(0, eq)) != "MaxArraySize") continue;
-    const std::string v = Trim(line.substr(eq + 1));
-    char* end = nullptr;
-    const long n = std::strtol(v.c_str(), &end, 10);
-    if (v.empty() || *end != '\0' || n < 1)
-      throw Error(
-          StrCat("scontrol show config: MaxArraySize: expected a positive integer, got '", v, "'"));
-    return n;
-  }
-  throw Error("scontrol show config: no MaxArraySize line (is slurmctld reachable?)");
-}
-
-std::map<std::string, std::string> ParseSqueue(const std::string& out) {
-  std::map<std::string, std::string> states;
-  size_t pos = 0;
-  while (pos < out.size()) {
-    size_t nl = out.find('\n', pos);
-    if (nl == std::string::npos) nl = out.size();
-    const std::string line = Trim(out.substr(pos, nl - pos));
-    pos = nl + 1;
-    const size_t sp = line.find(' ');
-    if (sp == std::string::npos || sp == 0) continue;
-    const std::string id = line.substr(0, sp), state = Trim(line.substr(sp + 1));
-    if (state.empty() || !std::isdigit(static_cast<unsigned char>(id[0]))) continue;
-    if (state.find(' ') != std::string::npos) continue;
-    states[id] = state;
-  }
-  return states;
-}
-
-std::vector<SlurmTask> PlanSlurmTasks(const Plan& plan, const std::string& cache_dir) {
-  const std::string name = plan.experiment->name();
-  std::vector<SlurmTask> stage_tasks, job_tasks;
-  std::set<std::string> covered;
-  for (const Job& job : plan.jobs) {
-    if (JobDone(cache_dir, name, job.hash)) continue;
-    SlurmTask t;
-    t.job_index = job.index;
-    t.hash = job.hash;
-    t.params = ParamsJson(job.params);
-    bool computes_stage = false;
-    for (const StageSpec& s : plan.experiment->PlannedStages(job.params)) {
-      const std::string id = s.name + ":" + s.Key();
-      t.stages.push_back(id);
-      if (!covered.count(id) && !StageCached(cache_dir, s)) {
-        covered.insert(id);
-        computes_stage = true;
-      }
-    }
-    t.kind = computes_stage ? SlurmTask::Kind::kStage : SlurmTask::Kind::kJob;
-    (computes_stage ? stage_tasks : job_tasks).push_back(std::move(t));
-  }
-  stage_tasks.insert(stage_tasks.end(), std::make_move_iterator(job_tasks.begin()),
-                     std::make_move_iterator(job_tasks.end()));
-  return stage_tasks;
-}
 
 int RunSlurmTask(const std::string& manifest_path, long index) {
   const SlurmManifest m = ReadManifest(manifest_path);
@@ -596,8 +242,9 @@ int RunSlurmAggregate(const std::string& manifest_path) {
     for (const auto& a : sub.arrays)
       if (i >= a.chunk.offset && i < a.chunk.offset + a.chunk.count)
         where = "slurm log " + ExpandLog(a.log, a.job_id, i - a.chunk.offset);
-    failed.push_back(StrCat(Hex12(t.hash), " ", SweptText(plan, t.job_index), ": no valid result (",
-                            where, ", job log ", JobLogPath(m.run_dir, t.hash), ")"));
+    failed.push_back(
+        StrCat(Hex12(t.hash), " ", SweptText(plan.jobs[t.job_index].params, plan.sweep_keys),
+               ": no valid result (", where, ", job log ", JobLogPath(m.run_dir, t.hash), ")"));
   }
   nlohmann::json prov = BaseProvenance();
   prov["backend"] = "slurm";
@@ -759,7 +406,7 @@ int RunSlurm(const RunOptions& run, const SlurmOptions& slurm) {
     for (size_t i = 0; i < tasks.size(); ++i)
       std::printf("  task %4zu %-5s job %4zu %s %s\n", i, SlurmTaskKindName(tasks[i].kind),
                   tasks[i].job_index, Hex12(tasks[i].hash).c_str(),
-                  SweptText(plan, tasks[i].job_index).c_str());
+                  SweptText(plan.jobs[tasks[i].job_index].params, plan.sweep_keys).c_str());
     return 0;
   }
   // Ask the cluster before writing anything: no half-made submission when Slurm is unreachable.

@@ -1,0 +1,45 @@
+#include "experiments/harness/home.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "experiments/harness/text.h"
+
+namespace hribench::exp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string FindHome() {
+  if (const char* env = std::getenv("HRIBENCH_HOME"); env && *env) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path share = exe.parent_path() / ".." / "share" / "hribench";
+    if (fs::is_directory(share, ec)) return fs::weakly_canonical(share, ec).string();
+    std::ifstream marker(exe.parent_path() / "hribench-home");
+    std::string src;
+    if (marker && std::getline(marker, src) && fs::is_directory(Trim(src), ec)) return Trim(src);
+  }
+  return fs::current_path(ec).string();
+}
+
+}  // namespace
+
+std::string HomeDir() {
+  static const std::string home = FindHome();
+  return home;
+}
+
+std::string ReferenceDir() { return HomeDir() + "/results/reference/thesis"; }
+
+std::string ResolveDataPath(const std::string& path) {
+  std::error_code ec;
+  if (path.empty() || fs::path(path).is_absolute() || fs::exists(path, ec)) return path;
+  const fs::path alt = fs::path(HomeDir()) / path;
+  return fs::exists(alt, ec) ? alt.string() : path;
+}
+
+}  // namespace hribench::exp
