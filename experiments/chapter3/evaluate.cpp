@@ -1,0 +1,214 @@
+#include "experiments/chapter3/evaluate.h"
+
+#include <algorithm>
+
+#include "core/eval/accuracy.h"
+#include "core/eval/imageclef_score.h"
+#include "core/eval/selection.h"
+#include "core/learn/combination.h"
+#include "core/util/hash.h"
+#include "core/util/timer.h"
+
+namespace hribench::exp::ch3 {
+
+StageSpec EvalKeys::Spec(const std::string& name, std::vector<std::string> input_hashes) const {
+  const ClassifierOptions& co = classifier;
+  StageSpec spec{name,
+                 {{"classifier", Value(co.Name())},
+                  {"c", Value(co.svm.c)},
+                  {"epsilon", Value(co.svm.epsilon)},
+                  {"shrinking", Value(co.svm.shrinking)},
+                  {"eta", Value(co.oisvm ? co.oisvm_options.eta : 0.0)},
+                  {"max_newton", Value(static_cast<int64_t>(co.oisvm_options.max_newton))}},
+                 std::move(input_hashes),
+                 "1"};
+  spec.input_hashes.push_back(inputs);
+  return spec;
+}
+
+EvalKeys MakeEvalKeys(const Chapter3Options& o, const FrameSet& frames) {
+  EvalKeys k;
+  k.classifier = o.classifier;
+  std::string b = StrCat("folds ", o.folds.num_folds, "\n");
+  for (size_t i = 0; i < frames.ntr(); ++i)
+    b += StrCat(frames.y_train[i], ":", frames.folds[i], " ");
+  for (const auto& y : frames.y_test) {
+    b += "\ntest";
+    for (int v : y) b += StrCat(" ", v);
+  }
+  b += StrCat("\nclasses ", frames.classes);
+  k.inputs = Sha256Hex(b);
+  return k;
+}
+
+ImageClefScores Score(const Evaluation& e, const FrameSet& frames, size_t t,
+                      const eval::MarginThresholdOptions& threshold) {
+  // margins is column-major; PredictWithThreshold wants row-major.
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> r = e.margins;
+  const std::vector<double> m(r.data(), r.data() + r.size());
+  const auto all = eval::ComputeImageClefScore(e.predicted, frames.y_test[t]);
+  const auto thr = eval::ComputeImageClefScore(
+      eval::PredictWithThreshold(m, frames.classes, threshold), frames.y_test[t]);
+  return {all.score, thr.score, thr.unclassified};
+}
+
+SingleOutcome EvaluateSingles(JobContext& ctx, const Chapter3Options& o, const FrameSet& frames,
+                              const Histograms& hist, const EvalKeys& keys) {
+  const int threads = std::max(1, ctx.threads());
+  const auto& specs = hist.specs;
+  const int nf = o.folds.num_folds;
+  SingleOutcome out;
+  out.evals.resize(specs.size());
+  out.models.resize(specs.size());
+  size_t dist_bytes = 0;  // one descriptor's float matrices (for the memory estimate in the log)
+  Timer phase;
+  for (size_t s = 0; s < specs.size(); ++s) {
+    phase.Restart();
+    // Stage "ch3_single": fold accuracies, test margins and the model trained on training1-3.
+    StageSpec spec = keys.Spec("ch3_single", {hist.hash[s]});
+    spec.params["descriptor"] = Value(specs[s].Name());
+    double secs_dist = 0;
+    const Artifact art = ctx.Stage(spec, [&] {
+      DistPair d = Distances(ctx, hist, s, frames.ntr());
+      dist_bytes = d.bytes();
+      secs_dist = phase.Seconds();
+      const std::vector<double> cv = CrossValidate(d.train, frames.y_train, frames.folds, nf,
+                                                   frames.classes, keys.classifier, threads);
+      Matrix dtr = d.train.cast<double>();
+      d.train = FeatureMatrix();
+      Matrix dte = d.test.cast<double>();
+      d.test = FeatureMatrix();
+      TrainedModel m;
+      const std::vector<Evaluation> ev =
+          TrainTestBlocks(std::move(dtr), std::move(dte), frames.y_train, frames.y_test,
+                          frames.classes, keys.classifier, &m);
+      return PackEvaluations(ev, {PackDoubles(cv), PackModel(m)});
+    });
+    std::vector<std::string> extra;
+    out.evals[s] = UnpackEvaluations(art.data, frames.y_test, 2, &extra);
+    const std::vector<double> acc = UnpackDoubles(extra[0], static_cast<size_t>(nf));
+    out.models[s] = UnpackModel(extra[1]);
+    out.distance_s += secs_dist;
+    const eval::MeanStd ms = eval::ComputeMeanStd(acc);
+    DescriptorResult r;
+    r.name = specs[s].Name();
+    r.modality = kTypes[specs[s].type];
+    r.dictionary_size = specs[s].dict;
+    r.level = specs[s].pyr.level;
+    r.division = specs[s].Division();
+    r.size = specs[s].size();
+    r.cv_mean = ms.mean;
+    r.cv_std = ms.std;
+    r.cv_folds = acc;
+    for (size_t t = 0; t < frames.tests.size(); ++t)
+      r.test.push_back({out.evals[s][t].accuracy, Score(out.evals[s][t], frames, t, o.score)});
+    out.results.push_back(std::move(r));
+    ctx.Log(StrCat("descriptor ", s + 1, "/", specs.size(), " ", specs[s].Name(), ": cv ", ms.mean,
+                   " +- ", ms.std,
+                   art.reused ? " (cached)"
+                              : StrCat(" (", secs_dist, " s distances, ",
+                                       phase.Seconds() - secs_dist, " s SVMs)")));
+    out.svm_s += phase.Seconds() - secs_dist;
+  }
+  ctx.Log(StrCat("chapter3: one descriptor's distance matrices take ", dist_bytes / 1048576.0,
+                 " MiB as float (", 2 * dist_bytes / 1048576.0, " MiB as double); ", specs.size(),
+                 " descriptors are streamed one at a time instead of held together"));
+  return out;
+}
+
+std::string Selection::IdOf(size_t descriptor) const {
+  for (const auto& s : selected)
+    if (s.descriptor == descriptor) return s.id;
+  return "";
+}
+
+Selection SelectDescriptors(const Chapter3Options& o, const Histograms& hist,
+                            const std::vector<DescriptorResult>& singles) {
+  const auto& specs = hist.specs;
+  std::vector<eval::SelectionCandidate> cands;
+  for (size_t s = 0; s < specs.size(); ++s)
+    cands.push_back({specs[s].Name(), kTypes[specs[s].type], static_cast<double>(specs[s].size()),
+                     singles[s].cv_mean});
+  Selection out;
+  for (const auto& s : eval::SelectDescriptors(cands, o.selection)) {
+    auto& list = specs[s.index].type == 0 ? out.visual : out.depth;
+    list.push_back(s.index);
+    out.selected.push_back(
+        {StrCat(specs[s.index].type == 0 ? "V" : "D", list.size()), s.index, s.interval, s.weight});
+  }
+  return out;
+}
+
+const DistPair& DlcEvaluator::Parent(size_t a) {
+  if (held_ != a) parent_ = Distances(ctx_, hist_, a, frames_.ntr()), held_ = a;
+  return parent_;
+}
+
+void DlcEvaluator::DropParent() { parent_ = DistPair(), held_ = hist_.specs.size(); }
+
+std::vector<Evaluation> DlcEvaluator::Evaluate(size_t a, size_t b, TrainedModel* model) {
+  StageSpec spec = keys_.Spec("ch3_dlc", {hist_.hash[a], hist_.hash[b]});
+  spec.params["a"] = Value(hist_.specs[a].Name());
+  spec.params["b"] = Value(hist_.specs[b].Name());
+  const Artifact art = ctx_.Stage(spec, [&] {
+    const DistPair& pa = Parent(a);
+    Matrix dtr, dte;
+    {
+      const DistPair db = Distances(ctx_, hist_, b, frames_.ntr());
+      dtr = pa.train.cast<double>() + db.train.cast<double>();
+      dte = pa.test.cast<double>() + db.test.cast<double>();
+    }
+    TrainedModel m;
+    const std::vector<Evaluation> ev =
+        TrainTestBlocks(std::move(dtr), std::move(dte), frames_.y_train, frames_.y_test,
+                        frames_.classes, keys_.classifier, &m);
+    return PackEvaluations(ev, {PackModel(m)});
+  });
+  std::vector<std::string> extra;
+  std::vector<Evaluation> ev = UnpackEvaluations(art.data, frames_.y_test, 1, &extra);
+  if (model) *model = UnpackModel(extra[0]);
+  return ev;
+}
+
+std::vector<CombinationResult> EvaluateCombinations(JobContext& ctx, const Chapter3Options& o,
+                                                    const FrameSet& frames, const Histograms& hist,
+                                                    const SingleOutcome& singles,
+                                                    const Selection& selection, DlcEvaluator& dlc) {
+  const auto& sel_v = selection.visual;
+  const auto& sel_d = selection.depth;
+  std::vector<std::pair<size_t, size_t>> pairs;
+  std::vector<std::string> kinds;
+  for (size_t i = 0; i < sel_v.size(); ++i)
+    for (size_t j = i + 1; j < sel_v.size(); ++j)
+      pairs.push_back({sel_v[i], sel_v[j]}), kinds.push_back("visual_visual");
+  for (size_t i = 0; i < sel_d.size(); ++i)
+    for (size_t j = i + 1; j < sel_d.size(); ++j)
+      pairs.push_back({sel_d[i], sel_d[j]}), kinds.push_back("depth_depth");
+  for (size_t dd : sel_d)
+    for (size_t vv : sel_v) pairs.push_back({dd, vv}), kinds.push_back("depth_visual");
+  std::vector<CombinationResult> out(pairs.size());
+  for (size_t p = 0; p < pairs.size(); ++p) {
+    const auto [a, b] = pairs[p];
+    CombinationResult& c = out[p];
+    c.kind = kinds[p];
+    c.a = selection.IdOf(a);
+    c.b = selection.IdOf(b);
+    c.size_a = hist.specs[a].size();
+    c.size_b = hist.specs[b].size();
+    const std::vector<Evaluation> dlcs = dlc.Evaluate(a, b, nullptr);
+    for (size_t t = 0; t < frames.tests.size(); ++t) {
+      const auto& sa = singles.evals[a][t];
+      const auto& sb = singles.evals[b][t];
+      const Matrix clc_m = learn::ClcMargins({&sa.margins, &sb.margins});
+      const double clc = 100.0 * eval::Accuracy(learn::ArgMaxRows(clc_m), frames.y_test[t]);
+      c.test.push_back(
+          {sa.accuracy, sb.accuracy, clc, dlcs[t].accuracy, Score(dlcs[t], frames, t, o.score)});
+    }
+    ctx.Log(
+        StrCat("combination ", p + 1, "/", pairs.size(), " ", c.a, "+", c.b, " (", kinds[p], ")"));
+  }
+  dlc.DropParent();
+  return out;
+}
+
+}  // namespace hribench::exp::ch3
