@@ -68,8 +68,8 @@ using nlohmann::json;
 // ------------------------------------------------------------------------------- methods
 enum class Family { kLocal, kGlobal, kSp3d };
 struct MethodInfo {
-  const char* name;     // params.method value
-  const char* label;    // row label in the tables (thesis spelling)
+  const char* name;   // params.method value
+  const char* label;  // row label in the tables (thesis spelling)
   Family family;
   const char* feature;  // per-frame feature stage kind
 };
@@ -147,11 +147,11 @@ struct FrameFeatures {
 };
 
 struct PipelineOptions {
-  double surface_voxel = 0.03;       // m
-  double normal_radius = 0.06;       // m
-  double dense_bin = 0.10;           // m
+  double surface_voxel = 0.03;                    // m
+  double normal_radius = 0.06;                    // m
+  double dense_bin = 0.10;                        // m
   double iss_salient = 0.08, iss_non_max = 0.08;  // m
-  double local_radius = 0.08;        // m: PFH, PFHRGB, FPFH, SHOT support radius
+  double local_radius = 0.08;                     // m: PFH, PFHRGB, FPFH, SHOT support radius
   f3::NarfOptions narf;
   int grey_bins = 64;
   uint64_t esf_seed = 1;
@@ -189,7 +189,8 @@ FeatureMatrix UvzOf(const Surface& s, const std::vector<int>& rows) {
 }
 
 // Valid rows of RealDescriptors as a matrix, with their keypoints' rows.
-FeatureMatrix ValidRows(const f3::RealDescriptors& d, const std::vector<int>& kp, std::vector<int>* rows) {
+FeatureMatrix ValidRows(const f3::RealDescriptors& d, const std::vector<int>& kp,
+                        std::vector<int>* rows) {
   rows->clear();
   for (size_t i = 0; i < d.size(); ++i)
     if (d.valid[i]) rows->push_back(kp[i]);
@@ -223,7 +224,8 @@ class FramePipeline {
     // 1. surface.
     StageSpec ss{"3dsp_surface",
                  {{"voxel", Value(o_.surface_voxel)}, {"normal_radius", Value(o_.normal_radius)}},
-                 {file_hash}, "2"};
+                 {file_hash},
+                 "2"};
     const Artifact sa = ctx_.Stage(ss, [&] {
       const PointCloud& c = get_cloud();
       Timer t;
@@ -234,7 +236,8 @@ class FramePipeline {
       for (int i : kp) pts.push_back(c.points[i]);
       f3::PclNormalOptions no;
       no.radius = o_.normal_radius;
-      const auto nrm = pts.empty() ? std::vector<Eigen::Vector3f>{} : f3::ComputePclNormals(pts, no);
+      const auto nrm =
+          pts.empty() ? std::vector<Eigen::Vector3f>{} : f3::ComputePclNormals(pts, no);
       FeatureMatrix m(static_cast<Eigen::Index>(kp.size()), 10);
       for (size_t i = 0; i < kp.size(); ++i) {
         m.row(i) << pts[i].x(), pts[i].y(), pts[i].z(), nrm[i].x(), nrm[i].y(), nrm[i].z(),
@@ -271,20 +274,23 @@ class FramePipeline {
     if (kind.rfind("iss_", 0) == 0) {
       StageSpec is{"3dsp_iss",
                    {{"salient", Value(o_.iss_salient)}, {"non_max", Value(o_.iss_non_max)}},
-                   {sa.content_hash}, "2"};
+                   {sa.content_hash},
+                   "2"};
       const Artifact ia = ctx_.Stage(is, [&] {
         Timer t;
         keypoints3d::IssOptions io;
         io.salient_radius = o_.iss_salient;
         io.non_max_radius = o_.iss_non_max;
-        const auto kp = surf.points.size() < 3 ? std::vector<int>{} : keypoints3d::DetectIss3d(surf.points, io);
+        const auto kp =
+            surf.points.size() < 3 ? std::vector<int>{} : keypoints3d::DetectIss3d(surf.points, io);
         FeatureMatrix m(static_cast<Eigen::Index>(kp.size()), 1);
         for (size_t i = 0; i < kp.size(); ++i) m(i, 0) = static_cast<float>(kp[i]);
         return StageOutput{Pack({}, {&m}), {t.Millis()}};
       });
       Unpack(ia.data, &h, &ms);
       out.keypoint_ms = ia.timings.at(0);
-      for (Eigen::Index i = 0; i < ms.at(0).rows(); ++i) iss.push_back(static_cast<int>(ms[0](i, 0)));
+      for (Eigen::Index i = 0; i < ms.at(0).rows(); ++i)
+        iss.push_back(static_cast<int>(ms[0](i, 0)));
       iss_hash = ia.content_hash;
       out.computed = out.computed || !ia.reused;
     }
@@ -304,7 +310,8 @@ class FramePipeline {
       fp["radius"] = Value(o_.local_radius);
     if (kind == "esf") fp["seed"] = Value(static_cast<int64_t>(o_.esf_seed));
     StageSpec fs{"3dsp_feature", fp, inputs, "2"};
-    const Artifact fa = ctx_.Stage(fs, [&] { return ComputeFeature(f, kind, surf, iss, get_cloud); });
+    const Artifact fa =
+        ctx_.Stage(fs, [&] { return ComputeFeature(f, kind, surf, iss, get_cloud); });
     Unpack(fa.data, &h, &ms);
     if (kind.rfind("iss_", 0) != 0) out.keypoint_ms = fa.timings.at(0);
     out.descriptor_ms = fa.timings.at(1);
@@ -330,15 +337,16 @@ class FramePipeline {
       desc = FeatureMatrix::Zero(1, kind == "esf" ? f3::kEsfLength : f3::kVfhLength);
     } else if (empty) {
       desc = FeatureMatrix(0, kind.find("narf") != std::string::npos ? f3::kNarfLength
-                              : kind == "iss_fpfh"                     ? 33
-                              : kind == "iss_shot"                     ? 352
-                              : kind == "iss_pfh"                      ? 125
-                                                                       : 250);
+                              : kind == "iss_fpfh"                   ? 33
+                              : kind == "iss_shot"                   ? 352
+                              : kind == "iss_pfh"                    ? 125
+                                                                     : 250);
     } else if (kind == "narf" || kind == "dense_narf") {
       const PointCloud& c = get_cloud();
       size_t valid = 0;
       for (const auto& q : c.points) valid += q.allFinite() ? 1 : 0;
-      if (valid < 100) return {Pack({}, {&desc, &uvz}), {0.0, 0.0}};  // EstimateIntrinsics needs 100
+      if (valid < 100)
+        return {Pack({}, {&desc, &uvz}), {0.0, 0.0}};  // EstimateIntrinsics needs 100
       std::vector<int> pixels;
       Timer t;
       if (kind == "dense_narf") {
@@ -423,19 +431,23 @@ struct Accuracies {
 };
 
 // k-NN (Euclidean) and SVM (exp-chi2, A = mean training chi2) on fixed-length descriptors.
-Accuracies ClassifyGlobal(const FeatureMatrix& xtr, const std::vector<int>& ytr, const FeatureMatrix& xte,
-                          const std::vector<int>& yte, int classes, int k, const learn::SvmOptions& so,
-                          int threads) {
+Accuracies ClassifyGlobal(const FeatureMatrix& xtr, const std::vector<int>& ytr,
+                          const FeatureMatrix& xte, const std::vector<int>& yte, int classes, int k,
+                          const learn::SvmOptions& so, int threads) {
   Accuracies a;
   learn::KnnOptions ko;
   ko.k = std::min<int>(k, static_cast<int>(xtr.rows()));
-  a.knn = 100.0 * eval::Accuracy(learn::KnnPredict(SquaredEuclidean(xte, xtr).cwiseSqrt(), ytr, classes, ko), yte);
+  a.knn =
+      100.0 * eval::Accuracy(
+                  learn::KnnPredict(SquaredEuclidean(xte, xtr).cwiseSqrt(), ytr, classes, ko), yte);
   const Matrix dtr = learn::Chi2DistanceMatrix(xtr, threads);
   const double mean = learn::MeanPairDistance(dtr);
   const double aa = mean > 0 ? mean : 1.0;
   const auto svm = learn::OneVsAllSvm::Train(learn::ExpChi2Kernel(dtr, aa), ytr, classes, so);
-  a.svm = 100.0 * eval::Accuracy(
-                      svm.Predict(learn::ExpChi2Kernel(learn::Chi2DistanceMatrix(xte, xtr, threads), aa)), yte);
+  a.svm =
+      100.0 *
+      eval::Accuracy(
+          svm.Predict(learn::ExpChi2Kernel(learn::Chi2DistanceMatrix(xte, xtr, threads), aa)), yte);
   return a;
 }
 
@@ -479,42 +491,164 @@ class Chapter3SpExperiment : public Experiment {
   std::vector<ParamSpec> params() const override {
     using L = std::vector<Value>;
     return {
-        {"dataset.root", ParamType::kString, Value("data/imageclef2013-synth"), {}, {}, {},
-         "ImageCLEF 2013 layout root (synthetic or real)", /*is_path=*/true},
-        {"dataset.training", ParamType::kStringList, Value(L{"training1", "training2"}), {}, {}, {},
+        {"dataset.root",
+         ParamType::kString,
+         Value("data/imageclef2013-synth"),
+         {},
+         {},
+         {},
+         "ImageCLEF 2013 layout root (synthetic or real)",
+         /*is_path=*/true},
+        {"dataset.training",
+         ParamType::kStringList,
+         Value(L{"training1", "training2"}),
+         {},
+         {},
+         {},
          "training sequences"},
         {"dataset.tests", ParamType::kStringList, Value(L{"test"}), {}, {}, {}, "test sequences"},
-        {"dataset.frame_step", ParamType::kInt, Value(1), 1, 1000, {},
+        {"dataset.frame_step",
+         ParamType::kInt,
+         Value(1),
+         1,
+         1000,
+         {},
          "use every n-th frame of each sequence (runtime control)"},
-        {"params.method", ParamType::kEnum, Value("3dsp_dnarf"), {}, {}, MethodNames(),
+        {"params.method",
+         ParamType::kEnum,
+         Value("3dsp_dnarf"),
+         {},
+         {},
+         MethodNames(),
          "feature + classification scheme of this job"},
-        {"params.repetitions", ParamType::kInt, Value(30), 1, 1000, {},
+        {"params.repetitions",
+         ParamType::kInt,
+         Value(30),
+         1,
+         1000,
+         {},
          "repetitions with different seeds (k-medoids / k-means); thesis: 30"},
-        {"params.knn.k", ParamType::kInt, Value(7), 1, 1000, {}, "k of the k-NN classifiers (3.2.3.1)"},
-        {"params.svm.c", ParamType::kReal, Value(10.0), 1e-6, 1e9, {}, "C-SVC cost (not in the thesis)"},
-        {"params.dictionary.sizes", ParamType::kIntList, Value(L{5, 10, 20, 50, 100, 200}), 2, 10000, {},
+        {"params.knn.k",
+         ParamType::kInt,
+         Value(7),
+         1,
+         1000,
+         {},
+         "k of the k-NN classifiers (3.2.3.1)"},
+        {"params.svm.c",
+         ParamType::kReal,
+         Value(10.0),
+         1e-6,
+         1e9,
+         {},
+         "C-SVC cost (not in the thesis)"},
+        {"params.dictionary.sizes",
+         ParamType::kIntList,
+         Value(L{5, 10, 20, 50, 100, 200}),
+         2,
+         10000,
+         {},
          "3DSP dictionary sizes |D| (3.2.3.2)"},
-        {"params.dictionary.samples", ParamType::kInt, Value(20000), 100, {}, {},
+        {"params.dictionary.samples",
+         ParamType::kInt,
+         Value(20000),
+         100,
+         {},
+         {},
          "training descriptors sampled for k-means"},
-        {"params.dictionary.iterations", ParamType::kInt, Value(30), 1, 1000, {}, "k-means iterations at most"},
-        {"params.pyramid.levels", ParamType::kIntList, Value(L{0, 1, 2}), 0, 4, {},
+        {"params.dictionary.iterations",
+         ParamType::kInt,
+         Value(30),
+         1,
+         1000,
+         {},
+         "k-means iterations at most"},
+        {"params.pyramid.levels",
+         ParamType::kIntList,
+         Value(L{0, 1, 2}),
+         0,
+         4,
+         {},
          "3DSP finest level L (levels 0..L; Eq. 3.7 reading)"},
-        {"params.pyramid.z_max", ParamType::kReal, Value(10.0), 0.1, 100, {}, "depth range [0, z_max) m"},
-        {"params.surface.voxel", ParamType::kReal, Value(0.03), 0.002, 0.5, {},
+        {"params.pyramid.z_max",
+         ParamType::kReal,
+         Value(10.0),
+         0.1,
+         100,
+         {},
+         "depth range [0, z_max) m"},
+        {"params.surface.voxel",
+         ParamType::kReal,
+         Value(0.03),
+         0.002,
+         0.5,
+         {},
          "search-surface downsampling bin, m"},
-        {"params.surface.normal_radius", ParamType::kReal, Value(0.06), 0.005, 1, {}, "normal radius, m"},
-        {"params.dense.bin", ParamType::kReal, Value(0.10), 0.01, 2, {}, "dense sampling cube side, m (3.2.2)"},
-        {"params.iss.salient_radius", ParamType::kReal, Value(0.08), 0.005, 1, {}, "ISS salient radius, m"},
-        {"params.iss.non_max_radius", ParamType::kReal, Value(0.08), 0.005, 1, {}, "ISS non-max radius, m"},
-        {"params.local.radius", ParamType::kReal, Value(0.08), 0.01, 1, {},
+        {"params.surface.normal_radius",
+         ParamType::kReal,
+         Value(0.06),
+         0.005,
+         1,
+         {},
+         "normal radius, m"},
+        {"params.dense.bin",
+         ParamType::kReal,
+         Value(0.10),
+         0.01,
+         2,
+         {},
+         "dense sampling cube side, m (3.2.2)"},
+        {"params.iss.salient_radius",
+         ParamType::kReal,
+         Value(0.08),
+         0.005,
+         1,
+         {},
+         "ISS salient radius, m"},
+        {"params.iss.non_max_radius",
+         ParamType::kReal,
+         Value(0.08),
+         0.005,
+         1,
+         {},
+         "ISS non-max radius, m"},
+        {"params.local.radius",
+         ParamType::kReal,
+         Value(0.08),
+         0.01,
+         1,
+         {},
          "support radius of PFH, PFHRGB, FPFH, SHOT, m (thesis: not given)"},
-        {"params.local.match_descriptors", ParamType::kInt, Value(300), 0, {}, {},
+        {"params.local.match_descriptors",
+         ParamType::kInt,
+         Value(300),
+         0,
+         {},
+         {},
          "local baselines: descriptors per frame used for matching, seeded subsample (0 = all)"},
-        {"params.narf.support_size", ParamType::kReal, Value(0.2), 0.01, 2, {}, "NARF support size, m"},
+        {"params.narf.support_size",
+         ParamType::kReal,
+         Value(0.2),
+         0.01,
+         2,
+         {},
+         "NARF support size, m"},
         {"params.narf.pixel_step", ParamType::kInt, Value(2), 1, 16, {}, "range image pixel step"},
-        {"params.grey_bins", ParamType::kInt, Value(64), 2, 256, {}, "grey histogram bins (prototypes)"},
+        {"params.grey_bins",
+         ParamType::kInt,
+         Value(64),
+         2,
+         256,
+         {},
+         "grey histogram bins (prototypes)"},
         {"params.esf_seed", ParamType::kInt, Value(1), 0, {}, {}, "seed of the deterministic ESF"},
-        {"params.figure.dictionary_size", ParamType::kInt, Value(20), 2, 10000, {}, "Fig. 3.11 |D|"},
+        {"params.figure.dictionary_size",
+         ParamType::kInt,
+         Value(20),
+         2,
+         10000,
+         {},
+         "Fig. 3.11 |D|"},
         {"params.figure.levels", ParamType::kInt, Value(2), 0, 4, {}, "Fig. 3.11 L"},
     };
   }
@@ -542,7 +676,8 @@ class Chapter3SpExperiment : public Experiment {
     auto patterns = imageclef::DefaultPatterns(imageclef::Edition::k2013);
     for (int part = 0; part < 2; ++part)
       for (const std::string& seq : ctx.StrList(part == 0 ? "dataset.training" : "dataset.tests")) {
-        const auto s = imageclef::LoadSequence(root, seq, imageclef::Edition::k2013, patterns, true);
+        const auto s =
+            imageclef::LoadSequence(root, seq, imageclef::Edition::k2013, patterns, true);
         for (size_t i = 0; i < s.frames.size(); i += static_cast<size_t>(step)) {
           (part == 0 ? train : test).push_back(static_cast<int>(frames.size()));
           frames.push_back({seq, s.frames[i].number, s.frames[i].category, s.frames[i].cloud_path});
@@ -585,10 +720,13 @@ class Chapter3SpExperiment : public Experiment {
     {
       std::vector<int> count(classes, 0);
       for (int c : yte) ++count[c];
-      r["majority_baseline"] = 100.0 * *std::max_element(count.begin(), count.end()) / static_cast<double>(yte.size());
+      r["majority_baseline"] =
+          100.0 * *std::max_element(count.begin(), count.end()) / static_cast<double>(yte.size());
     }
     // Timing: measured when each stage was computed (also reported when reused from the cache).
-    r["timing"] = {{"surface_ms", surface_ms / n}, {"keypoint_ms", kp_ms / n}, {"descriptor_ms", desc_ms / n},
+    r["timing"] = {{"surface_ms", surface_ms / n},
+                   {"keypoint_ms", kp_ms / n},
+                   {"descriptor_ms", desc_ms / n},
                    {"features_wall_s", feature_s}};
 
     const int reps = static_cast<int>(ctx.Int("params.repetitions"));
@@ -598,7 +736,8 @@ class Chapter3SpExperiment : public Experiment {
     so.threads = ctx.threads();
     Timer classify;
     if (method.family == Family::kGlobal) {
-      const Accuracies a = ClassifyGlobal(Stack(ff, train), ytr, Stack(ff, test), yte, classes, k, so, ctx.threads());
+      const Accuracies a = ClassifyGlobal(Stack(ff, train), ytr, Stack(ff, test), yte, classes, k,
+                                          so, ctx.threads());
       r["knn"] = a.knn;
       r["svm"] = a.svm;
       r["figure"] = FigureDescriptors(ff, test, y, classes, [&](int i) {
@@ -631,9 +770,10 @@ class Chapter3SpExperiment : public Experiment {
     return fig;
   }
 
-  static json RunLocal(JobContext& ctx, const std::vector<FrameFeatures>& ff, const std::vector<int>& train,
-                       const std::vector<int>& test, const std::vector<int>& ytr, const std::vector<int>& yte,
-                       int classes, int k, int reps) {
+  static json RunLocal(JobContext& ctx, const std::vector<FrameFeatures>& ff,
+                       const std::vector<int>& train, const std::vector<int>& test,
+                       const std::vector<int>& ytr, const std::vector<int>& yte, int classes, int k,
+                       int reps) {
     // Matching distances test x train, once (prototypes are subsets of the training frames), on at
     // most params.local.match_descriptors descriptors per frame (seeded subsample, runtime).
     const int cap = static_cast<int>(ctx.Int("params.local.match_descriptors"));
@@ -643,7 +783,8 @@ class Chapter3SpExperiment : public Experiment {
     });
     Matrix match(test.size(), train.size());
     ParallelFor(test.size(), ctx.threads(), [&](size_t t) {
-      for (size_t j = 0; j < train.size(); ++j) match(t, j) = MatchDistance(capped[test[t]], capped[train[j]]);
+      for (size_t j = 0; j < train.size(); ++j)
+        match(t, j) = MatchDistance(capped[test[t]], capped[train[j]]);
     });
     // Grey histograms of the training frames by class.
     std::vector<std::vector<int>> by_class(classes);
@@ -655,7 +796,8 @@ class Chapter3SpExperiment : public Experiment {
         const auto& members = by_class[c];
         if (members.empty()) continue;
         const int kc = std::max(1, static_cast<int>(std::lround(std::sqrt(members.size() / 2.0))));
-        FeatureMatrix g(static_cast<Eigen::Index>(members.size()), ff[train[members[0]]].grey.cols());
+        FeatureMatrix g(static_cast<Eigen::Index>(members.size()),
+                        ff[train[members[0]]].grey.cols());
         for (size_t m = 0; m < members.size(); ++m) g.row(m) = ff[train[members[m]]].grey.row(0);
         learn::KMedoidsOptions ko;
         ko.k = std::min<int>(kc, static_cast<int>(members.size()));
@@ -676,10 +818,11 @@ class Chapter3SpExperiment : public Experiment {
     return accs;
   }
 
-  static void RunSp3d(JobContext& ctx, const std::vector<FrameFeatures>& ff, const std::vector<int>& train,
-                      const std::vector<int>& test, const std::vector<int>& y, const std::vector<int>& ytr,
-                      const std::vector<int>& yte, int classes, int k, int reps, const learn::SvmOptions& so,
-                      json* r) {
+  static void RunSp3d(JobContext& ctx, const std::vector<FrameFeatures>& ff,
+                      const std::vector<int>& train, const std::vector<int>& test,
+                      const std::vector<int>& y, const std::vector<int>& ytr,
+                      const std::vector<int>& yte, int classes, int k, int reps,
+                      const learn::SvmOptions& so, json* r) {
     const auto sizes = ctx.IntList("params.dictionary.sizes");
     const auto levels = ctx.IntList("params.pyramid.levels");
     const int samples = static_cast<int>(ctx.Int("params.dictionary.samples"));
@@ -690,7 +833,8 @@ class Chapter3SpExperiment : public Experiment {
     // Training descriptor pool (row references).
     std::vector<std::pair<int, int>> pool;
     for (int i : train)
-      for (Eigen::Index j = 0; j < ff[i].desc.rows(); ++j) pool.emplace_back(i, static_cast<int>(j));
+      for (Eigen::Index j = 0; j < ff[i].desc.rows(); ++j)
+        pool.emplace_back(i, static_cast<int>(j));
     if (pool.empty()) throw Error("chapter3_3dsp: no training descriptors");
     const int dim = static_cast<int>(ff[train[0]].desc.cols());
     // results[d][l] = per-rep accuracies.
@@ -702,7 +846,8 @@ class Chapter3SpExperiment : public Experiment {
       rng.Shuffle(order);
       const size_t ns = std::min(order.size(), static_cast<size_t>(samples));
       FeatureMatrix sample(static_cast<Eigen::Index>(ns), dim);
-      for (size_t s = 0; s < ns; ++s) sample.row(s) = ff[pool[order[s]].first].desc.row(pool[order[s]].second);
+      for (size_t s = 0; s < ns; ++s)
+        sample.row(s) = ff[pool[order[s]].first].desc.row(pool[order[s]].second);
       for (int64_t dsize : sizes) {
         if (static_cast<size_t>(dsize) > ns) continue;
         learn::KMeansOptions ko;
@@ -721,11 +866,13 @@ class Chapter3SpExperiment : public Experiment {
           FeatureMatrix x(static_cast<Eigen::Index>(ff.size()), size);
           for (size_t i = 0; i < ff.size(); ++i) {
             std::vector<Eigen::Vector3f> uvz;
-            for (Eigen::Index j = 0; j < ff[i].uvz.rows(); ++j) uvz.emplace_back(ff[i].uvz.row(j).transpose());
+            for (Eigen::Index j = 0; j < ff[i].uvz.rows(); ++j)
+              uvz.emplace_back(ff[i].uvz.row(j).transpose());
             const auto s = f3::ComputeSp3d(words[i], uvz, static_cast<int>(dsize), spo);
             x.row(i) = Eigen::Map<const Eigen::RowVectorXf>(s.descriptor.data(), size);
           }
-          FeatureMatrix xtr(static_cast<Eigen::Index>(train.size()), size), xte(static_cast<Eigen::Index>(test.size()), size);
+          FeatureMatrix xtr(static_cast<Eigen::Index>(train.size()), size),
+              xte(static_cast<Eigen::Index>(test.size()), size);
           for (size_t i = 0; i < train.size(); ++i) xtr.row(i) = x.row(train[i]);
           for (size_t i = 0; i < test.size(); ++i) xte.row(i) = x.row(test[i]);
           const Accuracies a = ClassifyGlobal(xtr, ytr, xte, yte, classes, k, so, ctx.threads());
@@ -742,9 +889,12 @@ class Chapter3SpExperiment : public Experiment {
     }
     json settings = json::array();
     for (const auto& [key, acc] : res)
-      settings.push_back({{"dictionary_size", key.first}, {"levels", key.second},
-                          {"size", f3::Sp3dSize(static_cast<int>(key.first), static_cast<int>(key.second))},
-                          {"knn", acc.first}, {"svm", acc.second}});
+      settings.push_back(
+          {{"dictionary_size", key.first},
+           {"levels", key.second},
+           {"size", f3::Sp3dSize(static_cast<int>(key.first), static_cast<int>(key.second))},
+           {"knn", acc.first},
+           {"svm", acc.second}});
     (*r)["settings"] = settings;
   }
 };
@@ -769,8 +919,10 @@ AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& j
   t9.name = "table_3_9_local_features_knn";
   t9.title = "k-NN (k = 7) matching accuracy with local 3D features over k-medoids prototypes (%)";
   t9.thesis_reference = "table_3_9_local_features_knn";
-  t9.columns = {{"feature", "Feature", 0, ""}, {"knn_accuracy_mean", "k-NN mean", 2, "%"},
-                {"knn_accuracy_std", "k-NN std", 2, "%"}, {"repetitions", "repetitions", 0, ""},
+  t9.columns = {{"feature", "Feature", 0, ""},
+                {"knn_accuracy_mean", "k-NN mean", 2, "%"},
+                {"knn_accuracy_std", "k-NN std", 2, "%"},
+                {"repetitions", "repetitions", 0, ""},
                 {"features_per_frame", "features/frame", 1, ""}};
   for (const char* m : {"narf", "pfh", "fpfh", "pfhrgb", "shot"}) {
     const json* r = ResultOf(jobs, m);
@@ -780,10 +932,12 @@ AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& j
     t9.AddRow({Cell(FindMethod(m).label), Cell(s.mean), Cell(s.std), Cell(r->at("knn_reps").size()),
                Cell(r->at("features_per_frame").get<double>())});
   }
-  t9.notes = "Prototypes: k-medoids on grey-level histograms, round(sqrt(n_c/2)) per class, one seed per "
-             "repetition. Frame distance: mean nearest-neighbour Euclidean distance of the test frame's "
-             "descriptors to the prototype's (at most params.local.match_descriptors descriptors per frame, seeded "
-             "subsample). Keypoints: NARF border-based detector (NARF), ISS3D (others).";
+  t9.notes =
+      "Prototypes: k-medoids on grey-level histograms, round(sqrt(n_c/2)) per class, one seed per "
+      "repetition. Frame distance: mean nearest-neighbour Euclidean distance of the test frame's "
+      "descriptors to the prototype's (at most params.local.match_descriptors descriptors per "
+      "frame, seeded "
+      "subsample). Keypoints: NARF border-based detector (NARF), ISS3D (others).";
   if (!t9.rows.empty()) out.tables.push_back(t9);
 
   // Table 3.10.
@@ -791,43 +945,64 @@ AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& j
   t10.name = "table_3_10_global_features";
   t10.title = "k-NN (k = 7, Euclidean) and SVM (exp-chi2) accuracy with global 3D features (%)";
   t10.thesis_reference = "table_3_10_global_features";
-  t10.columns = {{"feature", "Feature", 0, ""}, {"knn_accuracy", "k-NN", 2, "%"}, {"svm_accuracy", "SVM", 2, "%"}};
+  t10.columns = {{"feature", "Feature", 0, ""},
+                 {"knn_accuracy", "k-NN", 2, "%"},
+                 {"svm_accuracy", "SVM", 2, "%"}};
   for (const char* m : {"esf", "vfh"}) {
     const json* r = ResultOf(jobs, m);
     if (!r) continue;
-    t10.AddRow({Cell(FindMethod(m).label), Cell(r->at("knn").get<double>()), Cell(r->at("svm").get<double>())});
+    t10.AddRow({Cell(FindMethod(m).label), Cell(r->at("knn").get<double>()),
+                Cell(r->at("svm").get<double>())});
   }
-  t10.notes = "All training frames (no prototypes). ESF: deterministic port of PCL's ESF (seeded per frame).";
+  t10.notes =
+      "All training frames (no prototypes). ESF: deterministic port of PCL's ESF (seeded per "
+      "frame).";
   if (!t10.rows.empty()) out.tables.push_back(t10);
 
   // All 3DSP settings, Table 3.11 (best per feature by SVM mean) and Fig. 3.12.
   Table all;
   all.name = "table_3dsp_settings";
-  all.title = "3DSP accuracy for every dictionary size |D| and finest level L (mean and std over repetitions, %)";
-  all.columns = {{"feature", "Feature", 0, ""}, {"dictionary_size", "|D|", 0, ""}, {"levels", "L", 0, ""},
-                 {"descriptor_size", "|x|", 0, ""}, {"knn_accuracy_mean", "k-NN mean", 2, "%"},
-                 {"knn_accuracy_std", "k-NN std", 2, "%"}, {"svm_accuracy_mean", "SVM mean", 2, "%"},
-                 {"svm_accuracy_std", "SVM std", 2, "%"}, {"repetitions", "repetitions", 0, ""}};
-  all.notes = "Eq. 3.7 read as levels 0..L: |x| = |D| * sum_{l=0..L} 8^l (L=0: |D|, L=1: 9|D|, L=2: 73|D|), "
-              "level weights 1/2^(L-l), histograms divided by the frame's feature count.";
+  all.title =
+      "3DSP accuracy for every dictionary size |D| and finest level L (mean and std over "
+      "repetitions, %)";
+  all.columns = {{"feature", "Feature", 0, ""},
+                 {"dictionary_size", "|D|", 0, ""},
+                 {"levels", "L", 0, ""},
+                 {"descriptor_size", "|x|", 0, ""},
+                 {"knn_accuracy_mean", "k-NN mean", 2, "%"},
+                 {"knn_accuracy_std", "k-NN std", 2, "%"},
+                 {"svm_accuracy_mean", "SVM mean", 2, "%"},
+                 {"svm_accuracy_std", "SVM std", 2, "%"},
+                 {"repetitions", "repetitions", 0, ""}};
+  all.notes =
+      "Eq. 3.7 read as levels 0..L: |x| = |D| * sum_{l=0..L} 8^l (L=0: |D|, L=1: 9|D|, L=2: "
+      "73|D|), "
+      "level weights 1/2^(L-l), histograms divided by the frame's feature count.";
   Table t11;
   t11.name = "table_3_11_3dsp_best";
-  t11.title = "Global baselines and the best 3DSP setting per local feature (best = highest SVM mean, %)";
+  t11.title =
+      "Global baselines and the best 3DSP setting per local feature (best = highest SVM mean, %)";
   t11.thesis_reference = "table_3_11_3dsp_best";
-  t11.columns = {{"feature", "Feature", 0, ""}, {"dictionary_size", "|D|", 0, ""}, {"levels", "L", 0, ""},
-                 {"knn_accuracy_mean", "k-NN mean", 2, "%"}, {"knn_accuracy_std", "k-NN std", 2, "%"},
-                 {"svm_accuracy_mean", "SVM mean", 2, "%"}, {"svm_accuracy_std", "SVM std", 2, "%"}};
+  t11.columns = {{"feature", "Feature", 0, ""},
+                 {"dictionary_size", "|D|", 0, ""},
+                 {"levels", "L", 0, ""},
+                 {"knn_accuracy_mean", "k-NN mean", 2, "%"},
+                 {"knn_accuracy_std", "k-NN std", 2, "%"},
+                 {"svm_accuracy_mean", "SVM mean", 2, "%"},
+                 {"svm_accuracy_std", "SVM std", 2, "%"}};
   for (const char* m : {"esf", "vfh"}) {
     const json* r = ResultOf(jobs, m);
     if (!r) continue;
-    t11.AddRow({Cell(FindMethod(m).label), Cell::Empty(), Cell::Empty(), Cell(r->at("knn").get<double>()),
-                Cell::Empty(), Cell(r->at("svm").get<double>()), Cell::Empty()});
+    t11.AddRow({Cell(FindMethod(m).label), Cell::Empty(), Cell::Empty(),
+                Cell(r->at("knn").get<double>()), Cell::Empty(), Cell(r->at("svm").get<double>()),
+                Cell::Empty()});
   }
   Plot fig12[2];
   const char* clf[2] = {"knn", "svm"};
   for (int c = 0; c < 2; ++c) {
     fig12[c].name = StrCat("figure_3_12_accuracy_", clf[c]);
-    fig12[c].title = StrCat("Fig. 3.12: 3DSP accuracy by |D| and L (", c == 0 ? "k-NN" : "SVM", ")");
+    fig12[c].title =
+        StrCat("Fig. 3.12: 3DSP accuracy by |D| and L (", c == 0 ? "k-NN" : "SVM", ")");
     fig12[c].xlabel = "dictionary size |D|";
     fig12[c].ylabel = "accuracy (%)";
     fig12[c].logx = true;
@@ -848,8 +1023,8 @@ AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& j
       dmin = have_d ? std::min(dmin, static_cast<double>(d)) : static_cast<double>(d);
       dmax = have_d ? std::max(dmax, static_cast<double>(d)) : static_cast<double>(d);
       have_d = true;
-      all.AddRow({Cell(label), Cell(d), Cell(l), Cell(s.at("size").get<int64_t>()), Cell(kn.mean), Cell(kn.std),
-                  Cell(sv.mean), Cell(sv.std), Cell(s.at("knn").size())});
+      all.AddRow({Cell(label), Cell(d), Cell(l), Cell(s.at("size").get<int64_t>()), Cell(kn.mean),
+                  Cell(kn.std), Cell(sv.mean), Cell(sv.std), Cell(s.at("knn").size())});
       for (int c = 0; c < 2; ++c) {
         PlotSeries& ps = by_level[l][c];
         ps.label = StrCat(label, " L=", l);
@@ -867,7 +1042,8 @@ AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& j
     if (best) {
       const auto kn = Stats(best->at("knn")), sv = Stats(best->at("svm"));
       t11.AddRow({Cell(label), Cell(best->at("dictionary_size").get<int64_t>()),
-                  Cell(best->at("levels").get<int64_t>()), Cell(kn.mean), Cell(kn.std), Cell(sv.mean), Cell(sv.std)});
+                  Cell(best->at("levels").get<int64_t>()), Cell(kn.mean), Cell(kn.std),
+                  Cell(sv.mean), Cell(sv.std)});
     }
   }
   // Baselines as flat lines in Fig. 3.12.
@@ -922,24 +1098,27 @@ AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& j
   }
 
   // Timings per feature and stage.
-  std::string timing = "Descriptor computation per cloud (ms, mean over frames, measured when each stage was "
-                       "computed; 1 thread): ";
+  std::string timing =
+      "Descriptor computation per cloud (ms, mean over frames, measured when each stage was "
+      "computed; 1 thread): ";
   for (const auto& m : kMethods) {
     const json* r = ResultOf(jobs, m.name);
     if (!r) continue;
     const json& t = r->at("timing");
-    timing += StrCat("\n- ", m.label, " (", m.feature, "): load+surface ", FormatReal(t.at("surface_ms"), 1),
-                     ", keypoints ", FormatReal(t.at("keypoint_ms"), 1), ", descriptors ",
-                     FormatReal(t.at("descriptor_ms"), 1), "; ", FormatReal(r->at("features_per_frame"), 1),
-                     " features/frame; classification ", FormatReal(t.at("classify_s"), 1), " s; frames ",
-                     r->at("train_frames").get<int>(), " train / ", r->at("test_frames").get<int>(), " test");
+    timing += StrCat(
+        "\n- ", m.label, " (", m.feature, "): load+surface ", FormatReal(t.at("surface_ms"), 1),
+        ", keypoints ", FormatReal(t.at("keypoint_ms"), 1), ", descriptors ",
+        FormatReal(t.at("descriptor_ms"), 1), "; ", FormatReal(r->at("features_per_frame"), 1),
+        " features/frame; classification ", FormatReal(t.at("classify_s"), 1), " s; frames ",
+        r->at("train_frames").get<int>(), " train / ", r->at("test_frames").get<int>(), " test");
   }
   out.findings.push_back(timing);
   for (const auto& j : jobs)
     if (j.ok && j.result.contains("majority_baseline")) {
-      out.findings.push_back(StrCat("Chance level: the most frequent test class holds ",
-                                    FormatReal(j.result.at("majority_baseline").get<double>(), 2),
-                                    "% of the test frames (a classifier answering only that class scores this)."));
+      out.findings.push_back(
+          StrCat("Chance level: the most frequent test class holds ",
+                 FormatReal(j.result.at("majority_baseline").get<double>(), 2),
+                 "% of the test frames (a classifier answering only that class scores this)."));
       break;
     }
   out.findings.push_back(
