@@ -28,6 +28,11 @@
 //     surface (dnarf, dpfhrgb: D = dense).
 //  3. descriptors at the keypoints; feature position (u, v, z) = pixel of the keypoint and its
 //     depth, the 3DSP's split coordinates.
+//
+// Why one file of ~1,070 lines: it is not yet split into stage modules as chapter3/ is. The
+// "-----" sections below (methods, packing, frames/pipeline, classifiers, experiment, aggregation)
+// are the seams of that split; its options are already one struct bound to the config keys
+// (Chapter3SpOptions), and its aggregation one function per table or figure.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -56,6 +61,7 @@
 #include "core/util/rng.h"
 #include "core/util/timer.h"
 #include "experiments/harness/experiment.h"
+#include "experiments/harness/params.h"
 
 namespace hribench::exp {
 namespace {
@@ -156,6 +162,81 @@ struct PipelineOptions {
   int grey_bins = 64;
   uint64_t esf_seed = 1;
 };
+
+// Every parameter of a chapter3_3dsp job, bound once to its config key (BindChapter3SpOptions):
+// the defaults are the initialisers here and in PipelineOptions, and the schema `hribench list`
+// prints is read off the binding (experiments/harness/params.h).
+struct Chapter3SpOptions {
+  std::string root = "data/imageclef2013-synth";
+  std::vector<std::string> training = {"training1", "training2"};
+  std::vector<std::string> tests = {"test"};
+  int frame_step = 1;                 // every n-th frame of each sequence
+  std::string method = "3dsp_dnarf";  // one of kMethods
+  int repetitions = 30;               // seeds (k-medoids / k-means); thesis: 30
+  int knn_k = 7;                      // 3.2.3.1
+  double svm_c = 10.0;                // not in the thesis
+  std::vector<int64_t> dict_sizes = {5, 10, 20, 50, 100, 200};  // 3.2.3.2
+  int dict_samples = 20000;
+  int dict_iterations = 30;
+  std::vector<int64_t> levels = {0, 1, 2};  // finest level L (levels 0..L)
+  double z_max = 10.0;                      // m
+  PipelineOptions pipeline;
+  int match_descriptors = 300;  // local baselines: descriptors per frame matched (0 = all)
+  int figure_dict = 20, figure_levels = 2;  // Fig. 3.11
+};
+
+void BindChapter3SpOptions(ParamBinder& b, Chapter3SpOptions* o) {
+  PipelineOptions& p = o->pipeline;
+  b.Path("dataset.root", &o->root, "ImageCLEF 2013 layout root (synthetic or real)");
+  b.StrList("dataset.training", &o->training, {}, "training sequences");
+  b.StrList("dataset.tests", &o->tests, {}, "test sequences");
+  b.Int("dataset.frame_step", &o->frame_step, 1, 1000,
+        "use every n-th frame of each sequence (runtime control)");
+  b.Choice("params.method", &o->method, MethodNames(),
+           "feature + classification scheme of this job");
+  b.Int("params.repetitions", &o->repetitions, 1, 1000,
+        "repetitions with different seeds (k-medoids / k-means); thesis: 30");
+  b.Int("params.knn.k", &o->knn_k, 1, 1000, "k of the k-NN classifiers (3.2.3.1)");
+  b.Real("params.svm.c", &o->svm_c, 1e-6, 1e9, "C-SVC cost (not in the thesis)");
+  b.IntList("params.dictionary.sizes", &o->dict_sizes, 2, 10000,
+            "3DSP dictionary sizes |D| (3.2.3.2)");
+  b.Int("params.dictionary.samples", &o->dict_samples, 100, {},
+        "training descriptors sampled for k-means");
+  b.Int("params.dictionary.iterations", &o->dict_iterations, 1, 1000, "k-means iterations at most");
+  b.IntList("params.pyramid.levels", &o->levels, 0, 4,
+            "3DSP finest level L (levels 0..L; Eq. 3.7 reading)");
+  b.Real("params.pyramid.z_max", &o->z_max, 0.1, 100, "depth range [0, z_max) m");
+  b.Real("params.surface.voxel", &p.surface_voxel, 0.002, 0.5,
+         "search-surface downsampling bin, m");
+  b.Real("params.surface.normal_radius", &p.normal_radius, 0.005, 1, "normal radius, m");
+  b.Real("params.dense.bin", &p.dense_bin, 0.01, 2, "dense sampling cube side, m (3.2.2)");
+  b.Real("params.iss.salient_radius", &p.iss_salient, 0.005, 1, "ISS salient radius, m");
+  b.Real("params.iss.non_max_radius", &p.iss_non_max, 0.005, 1, "ISS non-max radius, m");
+  b.Real("params.local.radius", &p.local_radius, 0.01, 1,
+         "support radius of PFH, PFHRGB, FPFH, SHOT, m (thesis: not given)");
+  b.Int("params.local.match_descriptors", &o->match_descriptors, 0, {},
+        "local baselines: descriptors per frame used for matching, seeded subsample (0 = all)");
+  b.Real("params.narf.support_size", &p.narf.support_size, 0.01, 2, "NARF support size, m");
+  b.Int("params.narf.pixel_step", &p.narf.pixel_step, 1, 16, "range image pixel step");
+  b.Int("params.grey_bins", &p.grey_bins, 2, 256, "grey histogram bins (prototypes)");
+  b.Int("params.esf_seed", &p.esf_seed, 0, {}, "seed of the deterministic ESF");
+  b.Int("params.figure.dictionary_size", &o->figure_dict, 2, 10000, "Fig. 3.11 |D|");
+  b.Int("params.figure.levels", &o->figure_levels, 0, 4, "Fig. 3.11 L");
+}
+std::vector<ParamSpec> Chapter3SpSchema() {
+  Chapter3SpOptions o;
+  ParamBinder b;
+  BindChapter3SpOptions(b, &o);
+  return b.Specs();
+}
+Chapter3SpOptions Chapter3SpFromParams(const ParamMap& params) {
+  Chapter3SpOptions o;
+  ParamBinder b;
+  BindChapter3SpOptions(b, &o);
+  b.Apply(params);
+  if (const std::string e = o.pipeline.narf.Check(); !e.empty()) throw Error(e);
+  return o;
+}
 
 // Surface: x y z nx ny nz r g b pixel per row.
 struct Surface {
@@ -488,194 +569,21 @@ class Chapter3SpExperiment : public Experiment {
     return "Thesis 3.2: 3D spatial pyramid (3DSP) and 3D local/global baselines (Tables 3.9-3.11, "
            "Figs. 3.11-3.12)";
   }
-  std::vector<ParamSpec> params() const override {
-    using L = std::vector<Value>;
-    return {
-        {"dataset.root",
-         ParamType::kString,
-         Value("data/imageclef2013-synth"),
-         {},
-         {},
-         {},
-         "ImageCLEF 2013 layout root (synthetic or real)",
-         /*is_path=*/true},
-        {"dataset.training",
-         ParamType::kStringList,
-         Value(L{"training1", "training2"}),
-         {},
-         {},
-         {},
-         "training sequences"},
-        {"dataset.tests", ParamType::kStringList, Value(L{"test"}), {}, {}, {}, "test sequences"},
-        {"dataset.frame_step",
-         ParamType::kInt,
-         Value(1),
-         1,
-         1000,
-         {},
-         "use every n-th frame of each sequence (runtime control)"},
-        {"params.method",
-         ParamType::kEnum,
-         Value("3dsp_dnarf"),
-         {},
-         {},
-         MethodNames(),
-         "feature + classification scheme of this job"},
-        {"params.repetitions",
-         ParamType::kInt,
-         Value(30),
-         1,
-         1000,
-         {},
-         "repetitions with different seeds (k-medoids / k-means); thesis: 30"},
-        {"params.knn.k",
-         ParamType::kInt,
-         Value(7),
-         1,
-         1000,
-         {},
-         "k of the k-NN classifiers (3.2.3.1)"},
-        {"params.svm.c",
-         ParamType::kReal,
-         Value(10.0),
-         1e-6,
-         1e9,
-         {},
-         "C-SVC cost (not in the thesis)"},
-        {"params.dictionary.sizes",
-         ParamType::kIntList,
-         Value(L{5, 10, 20, 50, 100, 200}),
-         2,
-         10000,
-         {},
-         "3DSP dictionary sizes |D| (3.2.3.2)"},
-        {"params.dictionary.samples",
-         ParamType::kInt,
-         Value(20000),
-         100,
-         {},
-         {},
-         "training descriptors sampled for k-means"},
-        {"params.dictionary.iterations",
-         ParamType::kInt,
-         Value(30),
-         1,
-         1000,
-         {},
-         "k-means iterations at most"},
-        {"params.pyramid.levels",
-         ParamType::kIntList,
-         Value(L{0, 1, 2}),
-         0,
-         4,
-         {},
-         "3DSP finest level L (levels 0..L; Eq. 3.7 reading)"},
-        {"params.pyramid.z_max",
-         ParamType::kReal,
-         Value(10.0),
-         0.1,
-         100,
-         {},
-         "depth range [0, z_max) m"},
-        {"params.surface.voxel",
-         ParamType::kReal,
-         Value(0.03),
-         0.002,
-         0.5,
-         {},
-         "search-surface downsampling bin, m"},
-        {"params.surface.normal_radius",
-         ParamType::kReal,
-         Value(0.06),
-         0.005,
-         1,
-         {},
-         "normal radius, m"},
-        {"params.dense.bin",
-         ParamType::kReal,
-         Value(0.10),
-         0.01,
-         2,
-         {},
-         "dense sampling cube side, m (3.2.2)"},
-        {"params.iss.salient_radius",
-         ParamType::kReal,
-         Value(0.08),
-         0.005,
-         1,
-         {},
-         "ISS salient radius, m"},
-        {"params.iss.non_max_radius",
-         ParamType::kReal,
-         Value(0.08),
-         0.005,
-         1,
-         {},
-         "ISS non-max radius, m"},
-        {"params.local.radius",
-         ParamType::kReal,
-         Value(0.08),
-         0.01,
-         1,
-         {},
-         "support radius of PFH, PFHRGB, FPFH, SHOT, m (thesis: not given)"},
-        {"params.local.match_descriptors",
-         ParamType::kInt,
-         Value(300),
-         0,
-         {},
-         {},
-         "local baselines: descriptors per frame used for matching, seeded subsample (0 = all)"},
-        {"params.narf.support_size",
-         ParamType::kReal,
-         Value(0.2),
-         0.01,
-         2,
-         {},
-         "NARF support size, m"},
-        {"params.narf.pixel_step", ParamType::kInt, Value(2), 1, 16, {}, "range image pixel step"},
-        {"params.grey_bins",
-         ParamType::kInt,
-         Value(64),
-         2,
-         256,
-         {},
-         "grey histogram bins (prototypes)"},
-        {"params.esf_seed", ParamType::kInt, Value(1), 0, {}, {}, "seed of the deterministic ESF"},
-        {"params.figure.dictionary_size",
-         ParamType::kInt,
-         Value(20),
-         2,
-         10000,
-         {},
-         "Fig. 3.11 |D|"},
-        {"params.figure.levels", ParamType::kInt, Value(2), 0, 4, {}, "Fig. 3.11 L"},
-    };
-  }
+  std::vector<ParamSpec> params() const override { return Chapter3SpSchema(); }
 
   json RunJob(JobContext& ctx) const override {
-    const MethodInfo& method = FindMethod(ctx.Str("params.method"));
-    PipelineOptions po;
-    po.surface_voxel = ctx.Real("params.surface.voxel");
-    po.normal_radius = ctx.Real("params.surface.normal_radius");
-    po.dense_bin = ctx.Real("params.dense.bin");
-    po.iss_salient = ctx.Real("params.iss.salient_radius");
-    po.iss_non_max = ctx.Real("params.iss.non_max_radius");
-    po.local_radius = ctx.Real("params.local.radius");
-    po.narf.support_size = ctx.Real("params.narf.support_size");
-    po.narf.pixel_step = static_cast<int>(ctx.Int("params.narf.pixel_step"));
-    po.grey_bins = static_cast<int>(ctx.Int("params.grey_bins"));
-    po.esf_seed = static_cast<uint64_t>(ctx.Int("params.esf_seed"));
-    if (const std::string e = po.narf.Check(); !e.empty()) throw Error(e);
+    const Chapter3SpOptions o = Chapter3SpFromParams(ctx.params());
+    const MethodInfo& method = FindMethod(o.method);
+    const PipelineOptions& po = o.pipeline;
 
     // Frames.
-    const std::string root = ctx.Str("dataset.root");
-    const int step = static_cast<int>(ctx.Int("dataset.frame_step"));
+    const std::string& root = o.root;
+    const int step = o.frame_step;
     std::vector<FrameRef> frames;
     std::vector<int> train, test;
     auto patterns = imageclef::DefaultPatterns(imageclef::Edition::k2013);
     for (int part = 0; part < 2; ++part)
-      for (const std::string& seq : ctx.StrList(part == 0 ? "dataset.training" : "dataset.tests")) {
+      for (const std::string& seq : (part == 0 ? o.training : o.tests)) {
         const auto s =
             imageclef::LoadSequence(root, seq, imageclef::Edition::k2013, patterns, true);
         for (size_t i = 0; i < s.frames.size(); i += static_cast<size_t>(step)) {
@@ -729,10 +637,10 @@ class Chapter3SpExperiment : public Experiment {
                    {"descriptor_ms", desc_ms / n},
                    {"features_wall_s", feature_s}};
 
-    const int reps = static_cast<int>(ctx.Int("params.repetitions"));
-    const int k = static_cast<int>(ctx.Int("params.knn.k"));
+    const int reps = o.repetitions;
+    const int k = o.knn_k;
     learn::SvmOptions so;
-    so.c = ctx.Real("params.svm.c");
+    so.c = o.svm_c;
     so.threads = ctx.threads();
     Timer classify;
     if (method.family == Family::kGlobal) {
@@ -744,9 +652,9 @@ class Chapter3SpExperiment : public Experiment {
         return std::vector<float>(ff[i].desc.data(), ff[i].desc.data() + ff[i].desc.cols());
       });
     } else if (method.family == Family::kLocal) {
-      r["knn_reps"] = RunLocal(ctx, ff, train, test, ytr, yte, classes, k, reps);
+      r["knn_reps"] = RunLocal(ctx, o, ff, train, test, ytr, yte, classes, k, reps);
     } else {
-      RunSp3d(ctx, ff, train, test, y, ytr, yte, classes, k, reps, so, &r);
+      RunSp3d(ctx, o, ff, train, test, y, ytr, yte, classes, k, reps, so, &r);
     }
     r["timing"]["classify_s"] = classify.Seconds();
     return r;
@@ -770,13 +678,13 @@ class Chapter3SpExperiment : public Experiment {
     return fig;
   }
 
-  static json RunLocal(JobContext& ctx, const std::vector<FrameFeatures>& ff,
-                       const std::vector<int>& train, const std::vector<int>& test,
-                       const std::vector<int>& ytr, const std::vector<int>& yte, int classes, int k,
-                       int reps) {
+  static json RunLocal(JobContext& ctx, const Chapter3SpOptions& o,
+                       const std::vector<FrameFeatures>& ff, const std::vector<int>& train,
+                       const std::vector<int>& test, const std::vector<int>& ytr,
+                       const std::vector<int>& yte, int classes, int k, int reps) {
     // Matching distances test x train, once (prototypes are subsets of the training frames), on at
     // most params.local.match_descriptors descriptors per frame (seeded subsample, runtime).
-    const int cap = static_cast<int>(ctx.Int("params.local.match_descriptors"));
+    const int cap = o.match_descriptors;
     std::vector<FeatureMatrix> capped(ff.size());
     ParallelFor(ff.size(), ctx.threads(), [&](size_t i) {
       capped[i] = CapRows(ff[i].desc, cap, DeriveSeed(ctx.seed(), StrCat("match/", i)));
@@ -818,18 +726,18 @@ class Chapter3SpExperiment : public Experiment {
     return accs;
   }
 
-  static void RunSp3d(JobContext& ctx, const std::vector<FrameFeatures>& ff,
-                      const std::vector<int>& train, const std::vector<int>& test,
-                      const std::vector<int>& y, const std::vector<int>& ytr,
-                      const std::vector<int>& yte, int classes, int k, int reps,
-                      const learn::SvmOptions& so, json* r) {
-    const auto sizes = ctx.IntList("params.dictionary.sizes");
-    const auto levels = ctx.IntList("params.pyramid.levels");
-    const int samples = static_cast<int>(ctx.Int("params.dictionary.samples"));
+  static void RunSp3d(JobContext& ctx, const Chapter3SpOptions& o,
+                      const std::vector<FrameFeatures>& ff, const std::vector<int>& train,
+                      const std::vector<int>& test, const std::vector<int>& y,
+                      const std::vector<int>& ytr, const std::vector<int>& yte, int classes, int k,
+                      int reps, const learn::SvmOptions& so, json* r) {
+    const auto& sizes = o.dict_sizes;
+    const auto& levels = o.levels;
+    const int samples = o.dict_samples;
     f3::Sp3dOptions spo;
-    spo.z_max = ctx.Real("params.pyramid.z_max");
-    const int fig_d = static_cast<int>(ctx.Int("params.figure.dictionary_size"));
-    const int fig_l = static_cast<int>(ctx.Int("params.figure.levels"));
+    spo.z_max = o.z_max;
+    const int fig_d = o.figure_dict;
+    const int fig_l = o.figure_levels;
     // Training descriptor pool (row references).
     std::vector<std::pair<int, int>> pool;
     for (int i : train)
@@ -852,7 +760,7 @@ class Chapter3SpExperiment : public Experiment {
         if (static_cast<size_t>(dsize) > ns) continue;
         learn::KMeansOptions ko;
         ko.k = static_cast<int>(dsize);
-        ko.max_iterations = static_cast<int>(ctx.Int("params.dictionary.iterations"));
+        ko.max_iterations = o.dict_iterations;
         ko.seed = DeriveSeed(rng.Next(), static_cast<uint64_t>(dsize));
         ko.threads = ctx.threads();
         const auto km = learn::KMeans(sample, ko);
@@ -911,10 +819,9 @@ eval::MeanStd Stats(const json& values) {
   return v.empty() ? eval::MeanStd{} : eval::ComputeMeanStd(v);
 }
 
-AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& jobs) const {
-  AggregateOutput out;
-  size_t reps = 0;
-  // Table 3.9.
+// Table 3.9: the local baselines (k-NN matching over k-medoids prototypes). `reps` receives the
+// largest repetition count seen.
+Table Table39(const std::vector<JobOutcome>& jobs, size_t* reps) {
   Table t9;
   t9.name = "table_3_9_local_features_knn";
   t9.title = "k-NN (k = 7) matching accuracy with local 3D features over k-medoids prototypes (%)";
@@ -928,7 +835,7 @@ AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& j
     const json* r = ResultOf(jobs, m);
     if (!r) continue;
     const auto s = Stats(r->at("knn_reps"));
-    reps = std::max(reps, r->at("knn_reps").size());
+    *reps = std::max(*reps, r->at("knn_reps").size());
     t9.AddRow({Cell(FindMethod(m).label), Cell(s.mean), Cell(s.std), Cell(r->at("knn_reps").size()),
                Cell(r->at("features_per_frame").get<double>())});
   }
@@ -938,9 +845,11 @@ AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& j
       "descriptors to the prototype's (at most params.local.match_descriptors descriptors per "
       "frame, seeded "
       "subsample). Keypoints: NARF border-based detector (NARF), ISS3D (others).";
-  if (!t9.rows.empty()) out.tables.push_back(t9);
+  return t9;
+}
 
-  // Table 3.10.
+// Table 3.10: the global baselines.
+Table Table310(const std::vector<JobOutcome>& jobs) {
   Table t10;
   t10.name = "table_3_10_global_features";
   t10.title = "k-NN (k = 7, Euclidean) and SVM (exp-chi2) accuracy with global 3D features (%)";
@@ -957,9 +866,14 @@ AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& j
   t10.notes =
       "All training frames (no prototypes). ESF: deterministic port of PCL's ESF (seeded per "
       "frame).";
-  if (!t10.rows.empty()) out.tables.push_back(t10);
+  return t10;
+}
 
-  // All 3DSP settings, Table 3.11 (best per feature by SVM mean) and Fig. 3.12.
+// Every 3DSP setting (table_3dsp_settings), Table 3.11 (the global baselines and the best 3DSP
+// setting per local feature by SVM mean) and Fig. 3.12 (accuracy by |D| and L, the baselines as
+// flat lines); `reps` receives the largest repetition count seen.
+void Sp3dTablesAndFigure312(const std::vector<JobOutcome>& jobs, size_t* reps,
+                            AggregateOutput* out) {
   Table all;
   all.name = "table_3dsp_settings";
   all.title =
@@ -1018,7 +932,7 @@ AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& j
     double best_svm = -1;
     for (const auto& s : r->at("settings")) {
       const auto kn = Stats(s.at("knn")), sv = Stats(s.at("svm"));
-      reps = std::max(reps, s.at("knn").size());
+      *reps = std::max(*reps, s.at("knn").size());
       const int64_t d = s.at("dictionary_size").get<int64_t>(), l = s.at("levels").get<int64_t>();
       dmin = have_d ? std::min(dmin, static_cast<double>(d)) : static_cast<double>(d);
       dmax = have_d ? std::max(dmax, static_cast<double>(d)) : static_cast<double>(d);
@@ -1061,19 +975,22 @@ AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& j
     }
   }
   if (!all.rows.empty()) {
-    out.tables.push_back(all);
-    out.tables.push_back(t11);
-    for (auto& p : fig12) out.plots.push_back(p);
+    out->tables.push_back(all);
+    out->tables.push_back(t11);
+    for (auto& p : fig12) out->plots.push_back(p);
     std::set<std::pair<int64_t, int64_t>> seen;
     std::string line = "3DSP descriptor sizes |x| (Eq. 3.7, levels 0..L):";
     for (const auto& row : all.rows)
       if (seen.insert({row[1].integer, row[2].integer}).second)
         line += StrCat(" |D|=", row[1].integer, ",L=", row[2].integer, ": ", row[3].integer, ";");
-    out.findings.push_back(line);
+    out->findings.push_back(line);
   } else if (!t11.rows.empty()) {
-    out.tables.push_back(t11);
+    out->tables.push_back(t11);
   }
+}
 
+// Fig. 3.11: descriptors of one test frame per class.
+void Figure311(const std::vector<JobOutcome>& jobs, AggregateOutput* out) {
   // Fig. 3.11: descriptors of one test frame per class.
   for (const char* m : {"3dsp_narf", "3dsp_dnarf", "esf", "vfh"}) {
     const json* r = ResultOf(jobs, m);
@@ -1094,9 +1011,12 @@ AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& j
       }
       p.series.push_back(s);
     }
-    out.plots.push_back(p);
+    out->plots.push_back(p);
   }
+}
 
+// Descriptor and classification times per method, as measured when their stages were computed.
+std::string TimingFinding(const std::vector<JobOutcome>& jobs) {
   // Timings per feature and stage.
   std::string timing =
       "Descriptor computation per cloud (ms, mean over frames, measured when each stage was "
@@ -1112,7 +1032,19 @@ AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& j
         " features/frame; classification ", FormatReal(t.at("classify_s"), 1), " s; frames ",
         r->at("train_frames").get<int>(), " train / ", r->at("test_frames").get<int>(), " test");
   }
-  out.findings.push_back(timing);
+  return timing;
+}
+
+AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& jobs) const {
+  AggregateOutput out;
+  size_t reps = 0;
+  const Table t9 = Table39(jobs, &reps);
+  if (!t9.rows.empty()) out.tables.push_back(t9);
+  const Table t10 = Table310(jobs);
+  if (!t10.rows.empty()) out.tables.push_back(t10);
+  Sp3dTablesAndFigure312(jobs, &reps, &out);
+  Figure311(jobs, &out);
+  out.findings.push_back(TimingFinding(jobs));
   for (const auto& j : jobs)
     if (j.ok && j.result.contains("majority_baseline")) {
       out.findings.push_back(
