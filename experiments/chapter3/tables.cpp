@@ -7,6 +7,7 @@
 
 #include "core/util/error.h"
 #include "experiments/chapter3/select_command.h"
+#include "experiments/harness/home.h"
 #include "experiments/harness/outputs.h"
 
 namespace hribench::exp::ch3 {
@@ -16,7 +17,7 @@ Column Col(const std::string& n, int prec = 2, const std::string& unit = "") {
   return Column{n, "", prec, unit};
 }
 const std::string& Thesis() {
-  static const std::string ref = std::string(HRIBENCH_SOURCE_DIR) + "/results/reference/thesis/";
+  static const std::string ref = ReferenceDir() + "/";
   return ref;
 }
 const char* const kKinds[3] = {"visual_visual", "depth_depth", "depth_visual"};
