@@ -49,3 +49,7 @@ add_subdirectory(chapter8)
 add_test(NAME install_test COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/install-test.sh
          ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(install_test PROPERTIES TIMEOUT 600)
+
+# clang-format on every C++ file (scripts/format-pending.txt lists the ones still to format).
+add_test(NAME format_check COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/format-check.sh
+         ${CMAKE_SOURCE_DIR})

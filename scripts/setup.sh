@@ -12,7 +12,7 @@ PACKAGES=(
   libvlfeat-dev libembree-dev libtbb-dev
   libcgal-demo
   nlohmann-json3-dev zlib1g-dev libpng-dev libjpeg-dev
-  clang libclang-rt-14-dev ccache
+  clang libclang-rt-14-dev clang-format ccache
   sctk libpocketsphinx-dev pocketsphinx-en-us espeak-ng flite
 )
 if [[ "${1:-}" == "--slurm" ]]; then
