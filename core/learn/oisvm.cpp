@@ -167,4 +167,18 @@ OneVsAllOisvm OneVsAllOisvm::Deserialize(const std::string& bytes) {
   return m;
 }
 
+OneVsAllOisvm OneVsAllOisvm::FromParts(std::vector<int> basis, Matrix beta,
+                                       std::vector<double> bias, int num_train, int max_steps) {
+  HRIBENCH_CHECK(beta.rows() == static_cast<Eigen::Index>(basis.size()) &&
+                 beta.cols() == static_cast<Eigen::Index>(bias.size()));
+  for (int b : basis) HRIBENCH_CHECK(b >= 0 && b < num_train);
+  OneVsAllOisvm m;
+  m.basis_ = std::move(basis);
+  m.beta_ = std::move(beta);
+  m.bias_ = std::move(bias);
+  m.num_train_ = num_train;
+  m.max_steps_ = max_steps;
+  return m;
+}
+
 }  // namespace hribench::learn

@@ -56,6 +56,11 @@ class OneVsAllOisvm {
   std::string Serialize() const;
   static OneVsAllOisvm Deserialize(const std::string& bytes);
 
+  // A model from its parts (the online form's ToBatchModel): basis indices into num_train
+  // training samples, |B| x classes coefficients, per-class biases, Newton steps for Summary().
+  static OneVsAllOisvm FromParts(std::vector<int> basis, Matrix beta, std::vector<double> bias,
+                                 int num_train, int max_steps);
+
  private:
   std::vector<int> basis_;
   Matrix beta_;               // |B| x classes

@@ -14,6 +14,54 @@ namespace hribench::learn {
 namespace {
 void Silent(const char*) {}
 std::once_flag g_silence_once;
+// One C-SVC per class on the libsvm rows (precomputed-kernel or feature layout).
+std::vector<BinarySvm> TrainBinaries(std::vector<svm_node*>& rows, const std::vector<int>& labels,
+                                     int num_classes, const SvmOptions& options, int kernel_type,
+                                     double gamma) {
+  const int n = static_cast<int>(labels.size());
+  std::vector<BinarySvm> binaries(num_classes);
+  ParallelFor(static_cast<size_t>(num_classes), options.threads, [&](size_t c) {
+    BinarySvm& bin = binaries[c];
+    std::vector<double> y(n);
+    int positives = 0;
+    for (int i = 0; i < n; ++i) {
+      y[i] = labels[i] == static_cast<int>(c) ? 1.0 : -1.0;
+      positives += labels[i] == static_cast<int>(c);
+    }
+    if (positives == 0 || positives == n) {
+      bin.rho = positives == 0 ? 1e9 : -1e9;
+      return;
+    }
+    svm_problem prob;
+    prob.l = n;
+    prob.y = y.data();
+    prob.x = rows.data();
+    svm_parameter param{};
+    param.svm_type = C_SVC;
+    param.kernel_type = kernel_type;
+    param.gamma = gamma;
+    param.cache_size = options.cache_mb;
+    param.eps = options.epsilon;
+    param.C = options.c;
+    param.shrinking = options.shrinking ? 1 : 0;
+    param.probability = 0;
+    param.nr_weight = 0;
+    const char* perr = svm_check_parameter(&prob, &param);
+    HRIBENCH_CHECK_MSG(perr == nullptr, "libsvm parameter: ", perr ? perr : "");
+    svm_model* m = svm_train(&prob, &param);
+    // libsvm's decision value is positive for model->label[0], the first label it met.
+    const double sign = m->label[0] == 1 ? 1.0 : -1.0;
+    bin.sv.resize(m->l);
+    bin.coef.resize(m->l);
+    for (int s = 0; s < m->l; ++s) {
+      bin.sv[s] = m->sv_indices[s] - 1;
+      bin.coef[s] = sign * m->sv_coef[0][s];
+    }
+    bin.rho = sign * m->rho[0];
+    svm_free_and_destroy_model(&m);
+  });
+  return binaries;
+}
 }  // namespace
 
 std::string SvmOptions::Check() const {
@@ -22,6 +70,30 @@ std::string SvmOptions::Check() const {
   if (!(cache_mb > 0.0)) return StrCat("svm.cache_mb must be > 0, got ", cache_mb);
   if (threads < 0) return "svm.threads must be >= 0";
   return "";
+}
+
+OneVsAllSvm OneVsAllSvm::TrainRbf(const Matrix& x, const std::vector<int>& labels, int num_classes,
+                                  double gamma, const SvmOptions& options) {
+  const std::string err = options.Check();
+  if (!err.empty()) throw Error(err);
+  if (!(gamma > 0.0)) throw Error(StrCat("svm.gamma must be > 0, got ", gamma));
+  const int n = static_cast<int>(x.rows()), dim = static_cast<int>(x.cols());
+  HRIBENCH_CHECK(static_cast<int>(labels.size()) == n && num_classes > 0);
+  for (int l : labels) HRIBENCH_CHECK_MSG(l >= 0 && l < num_classes, "label ", l, " out of range");
+  std::call_once(g_silence_once, [] { svm_set_print_string_function(&Silent); });
+  // Dense feature layout: nodes 1..dim, then the terminator.
+  std::vector<svm_node> nodes(static_cast<size_t>(n) * (dim + 1));
+  std::vector<svm_node*> rows(n);
+  for (int i = 0; i < n; ++i) {
+    svm_node* r = &nodes[static_cast<size_t>(i) * (dim + 1)];
+    rows[i] = r;
+    for (int j = 0; j < dim; ++j) r[j] = svm_node{j + 1, x(i, j)};
+    r[dim] = svm_node{-1, 0.0};
+  }
+  OneVsAllSvm model;
+  model.num_train_ = n;
+  model.binaries_ = TrainBinaries(rows, labels, num_classes, options, RBF, gamma);
+  return model;
 }
 
 OneVsAllSvm OneVsAllSvm::Train(const Matrix& k_train, const std::vector<int>& labels,
@@ -51,46 +123,7 @@ OneVsAllSvm OneVsAllSvm::Train(const Matrix& k_train, const std::vector<int>& la
 
   OneVsAllSvm model;
   model.num_train_ = n;
-  model.binaries_.resize(num_classes);
-  ParallelFor(static_cast<size_t>(num_classes), options.threads, [&](size_t c) {
-    BinarySvm& bin = model.binaries_[c];
-    std::vector<double> y(n);
-    int positives = 0;
-    for (int i = 0; i < n; ++i) {
-      y[i] = labels[i] == static_cast<int>(c) ? 1.0 : -1.0;
-      positives += labels[i] == static_cast<int>(c);
-    }
-    if (positives == 0 || positives == n) {
-      bin.rho = positives == 0 ? 1e9 : -1e9;
-      return;
-    }
-    svm_problem prob;
-    prob.l = n;
-    prob.y = y.data();
-    prob.x = rows.data();
-    svm_parameter param{};
-    param.svm_type = C_SVC;
-    param.kernel_type = PRECOMPUTED;
-    param.cache_size = options.cache_mb;
-    param.eps = options.epsilon;
-    param.C = options.c;
-    param.shrinking = options.shrinking ? 1 : 0;
-    param.probability = 0;
-    param.nr_weight = 0;
-    const char* perr = svm_check_parameter(&prob, &param);
-    HRIBENCH_CHECK_MSG(perr == nullptr, "libsvm parameter: ", perr ? perr : "");
-    svm_model* m = svm_train(&prob, &param);
-    // libsvm's decision value is positive for model->label[0], the first label it met.
-    const double sign = m->label[0] == 1 ? 1.0 : -1.0;
-    bin.sv.resize(m->l);
-    bin.coef.resize(m->l);
-    for (int s = 0; s < m->l; ++s) {
-      bin.sv[s] = m->sv_indices[s] - 1;
-      bin.coef[s] = sign * m->sv_coef[0][s];
-    }
-    bin.rho = sign * m->rho[0];
-    svm_free_and_destroy_model(&m);
-  });
+  model.binaries_ = TrainBinaries(rows, labels, num_classes, options, PRECOMPUTED, 0.0);
   return model;
 }
 
@@ -116,7 +149,9 @@ Matrix OneVsAllSvm::Margins(const Matrix& k_test) const {
   return out;
 }
 
-std::vector<int> OneVsAllSvm::Predict(const Matrix& k_test) const { return ArgMaxRows(Margins(k_test)); }
+std::vector<int> OneVsAllSvm::Predict(const Matrix& k_test) const {
+  return ArgMaxRows(Margins(k_test));
+}
 
 std::vector<int> OneVsAllSvm::SupportVectors() const {
   std::vector<int> all;
@@ -127,8 +162,8 @@ std::vector<int> OneVsAllSvm::SupportVectors() const {
 }
 
 std::string OneVsAllSvm::Summary() const {
-  return StrCat(num_classes(), " classes, ", SupportVectors().size(), " SVs (union) of ", num_train_,
-                " training samples");
+  return StrCat(num_classes(), " classes, ", SupportVectors().size(), " SVs (union) of ",
+                num_train_, " training samples");
 }
 
 std::string OneVsAllSvm::Serialize() const {

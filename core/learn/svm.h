@@ -38,6 +38,11 @@ class OneVsAllSvm {
   // training samples gets a classifier with margin -1e9 (never predicted).
   static OneVsAllSvm Train(const Matrix& k_train, const std::vector<int>& labels, int num_classes,
                            const SvmOptions& options);
+  // The same with libsvm's own Gaussian kernel exp(-gamma |x_i - x_j|^2) on x (n x dim, one
+  // sample per row), for training sets whose n x n kernel would not fit in memory. Margins take
+  // K(test, train) as above (only the support vector entries are read).
+  static OneVsAllSvm TrainRbf(const Matrix& x, const std::vector<int>& labels, int num_classes,
+                              double gamma, const SvmOptions& options);
 
   // k_test: m x n kernel between test samples (rows) and the training samples (columns, in the
   // order used for training). Returns m x num_classes one-vs-all margins.
