@@ -5,6 +5,7 @@
 #   make test                                      unit + end-to-end tests (ctest)
 #   make check                                     small profile vs results/golden/
 #   make bench                                     benchmark programs (same-run ratios)
+#                                                  and core/learn/oisvm_bench
 SHELL := /bin/bash
 PROFILE ?= default
 BUILD ?= build
@@ -125,6 +126,8 @@ bench: build
 	@for b in $$($(HRIBENCH) list | awk '/^benchmarks/{f=1;next} f&&NF{print $$1}'); do \
 	  echo "== hribench bench $$b"; $(HRIBENCH) bench $$b --json results/bench-$$b.json || exit 1; \
 	done
+	@echo "== oisvm_bench (online vs batch OISVM vs libsvm, DOGMA's demo problem)"
+	@$(BUILD)/core/learn/oisvm_bench --out results/bench-oisvm
 
 fuzz: setup
 	@if [ -x scripts/fuzz.sh ]; then bash scripts/fuzz.sh; fi
