@@ -24,8 +24,10 @@
 // and model; "ch3_dlc" per pair; "ch3_pca_fold" per fold and "ch3_pca_test"), so a killed run
 // resumes after the last finished evaluation; the job log (flushed per line, with elapsed seconds)
 // shows "descriptor i/42", "combination i/N" and "PCA fold i/10" as they finish.
-// The thesis used online independent SVMs; libsvm's C-SVC is the default classifier and
-// params.classifier = oisvm selects core/learn/oisvm.h (issue 6).
+// The thesis used online independent SVMs; libsvm's C-SVC is the default classifier,
+// params.classifier = oisvm selects the batch OISVM (core/learn/oisvm.h, issue 6) and
+// oisvm_online the incremental one (core/learn/oisvm_online.h, issue 19: frames offered one by one
+// in training order, then Refit; same basis and margins as the batch form up to rounding).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -47,6 +49,7 @@
 #include "core/learn/chi2.h"
 #include "core/learn/combination.h"
 #include "core/learn/oisvm.h"
+#include "core/learn/oisvm_online.h"
 #include "core/learn/pca.h"
 #include "core/learn/serialize.h"
 #include "core/learn/svm.h"
@@ -56,9 +59,9 @@
 #include "core/util/parallel.h"
 #include "core/util/rng.h"
 #include "core/util/timer.h"
+#include "experiments/chapter3/select_command.h"
 #include "experiments/harness/experiment.h"
 #include "experiments/harness/outputs.h"
-#include "experiments/chapter3/select_command.h"
 
 namespace hribench::exp {
 namespace {
@@ -156,6 +159,7 @@ struct Evaluation {
 // Which classifier the job trains (params.classifier): libsvm's C-SVC or the OISVM.
 struct ClassifierOptions {
   bool oisvm = false;
+  bool online = false;  // with oisvm: the incremental form (params.classifier = oisvm_online)
   learn::SvmOptions svm;
   learn::OisvmOptions oisvm_options;
 };
@@ -172,11 +176,26 @@ struct TrainedModel {
     TrainedModel m;
     m.is_oisvm = co.oisvm;
     m.a = a;
-    if (co.oisvm)
+    if (co.oisvm && co.online)
+      m.oisvm = TrainOnline(k_train, y, classes, co);
+    else if (co.oisvm)
       m.oisvm = learn::OneVsAllOisvm::Train(k_train, y, classes, co.oisvm_options);
     else
       m.svm = learn::OneVsAllSvm::Train(k_train, y, classes, co.svm);
     return m;
+  }
+  static learn::OneVsAllOisvm TrainOnline(const Matrix& k_train, const std::vector<int>& y,
+                                          int classes, const ClassifierOptions& co) {
+    learn::OnlineOisvmOptions o;
+    o.c = co.oisvm_options.c;
+    o.eta = co.oisvm_options.eta;
+    o.max_newton = co.oisvm_options.max_newton;
+    o.threads = co.svm.threads;  // per-class updates; results do not depend on it
+    learn::OnlineOisvm online(classes, o);
+    auto kernel = [&](int i, int j) { return k_train(i, j); };
+    for (size_t t = 0; t < y.size(); ++t) online.Add(y[t], kernel);
+    online.Refit();
+    return online.ToBatchModel();
   }
   Matrix Margins(const Matrix& k_test) const {
     return is_oisvm ? oisvm.Margins(k_test) : svm.Margins(k_test);
@@ -470,9 +489,10 @@ class Chapter3Experiment : public Experiment {
          Value("libsvm"),
          {},
          {},
-         {"libsvm", "oisvm"},
+         {"libsvm", "oisvm", "oisvm_online"},
          "libsvm: C-SVC on the precomputed kernel; oisvm: online independent SVM (thesis 3.1, "
-         "core/learn/oisvm.h)"},
+         "core/learn/oisvm.h, batch form); oisvm_online: the same learnt one frame at a time "
+         "(core/learn/oisvm_online.h), then refitted"},
         {"params.svm.c",
          ParamType::kReal,
          Value(10.0),
@@ -734,7 +754,9 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
   fo.seed = DeriveSeed(seed, "folds");
   const std::vector<int> folds = eval::BlockFolds(ntr, fo, seq_ids);
   ClassifierOptions so;
-  so.oisvm = ctx.Str("params.classifier") == "oisvm";
+  so.oisvm =
+      ctx.Str("params.classifier") == "oisvm" || ctx.Str("params.classifier") == "oisvm_online";
+  so.online = ctx.Str("params.classifier") == "oisvm_online";
   so.svm.c = ctx.Real("params.svm.c");
   so.svm.threads = threads;
   so.oisvm_options.c = so.svm.c;
@@ -804,7 +826,9 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
   }
   auto eval_spec = [&](const std::string& name, std::vector<std::string> inputs) {
     StageSpec spec{name,
-                   {{"classifier", Value(so.oisvm ? "oisvm" : "libsvm")},
+                   {{"classifier", Value(so.online  ? "oisvm_online"
+                                         : so.oisvm ? "oisvm"
+                                                    : "libsvm")},
                     {"c", Value(so.svm.c)},
                     {"epsilon", Value(so.svm.epsilon)},
                     {"shrinking", Value(so.svm.shrinking)},
@@ -1271,28 +1295,29 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
   std::vector<std::vector<int>> fold_counts(fo.num_folds, std::vector<int>(classes, 0));
   for (size_t i = 0; i < ntr; ++i) ++fold_counts[folds[i]][y_train[i]];
 
-  return {
-      {"categories", imageclef::Categories(edition)},
-      {"tests", test_names},
-      {"train_frames", ntr},
-      {"test_frames", test_all.size()},
-      {"descriptors", jdesc},
-      {"selected", jsel},
-      {"combinations", jcomb},
-      {"pca", jpca},
-      {"fold_class_counts", fold_counts},
-      {"frame_timings", jtime},
-      {"classifier", so.oisvm ? StrCat("OISVM (eta ", so.oisvm_options.eta, ", C ", so.svm.c, ")")
-                              : StrCat("libsvm C-SVC (C ", so.svm.c, ")")},
-      {"timing_s",
-       {{"dictionaries", t_dict},
-        {"words", t_words},
-        {"distances", t_dist},
-        {"single", t_single},
-        {"combinations", t_comb},
-        {"frame_timings", t_timing},
-        {"pca", t_pca},
-        {"total", total.Seconds()}}}};
+  const char* online = so.online ? "online " : "";
+  return {{"categories", imageclef::Categories(edition)},
+          {"tests", test_names},
+          {"train_frames", ntr},
+          {"test_frames", test_all.size()},
+          {"descriptors", jdesc},
+          {"selected", jsel},
+          {"combinations", jcomb},
+          {"pca", jpca},
+          {"fold_class_counts", fold_counts},
+          {"frame_timings", jtime},
+          {"classifier",
+           so.oisvm ? StrCat(online, "OISVM (eta ", so.oisvm_options.eta, ", C ", so.svm.c, ")")
+                    : StrCat("libsvm C-SVC (C ", so.svm.c, ")")},
+          {"timing_s",
+           {{"dictionaries", t_dict},
+            {"words", t_words},
+            {"distances", t_dist},
+            {"single", t_single},
+            {"combinations", t_comb},
+            {"frame_timings", t_timing},
+            {"pca", t_pca},
+            {"total", total.Seconds()}}}};
 }
 
 AggregateOutput Chapter3Experiment::Aggregate(const std::vector<JobOutcome>& jobs) const {

@@ -142,5 +142,23 @@ TEST_CASE("chapter3 end to end on a tiny generated sequence set") {
   double best_o = 0;
   for (size_t r = 0; r < o33.rows.size(); ++r) best_o = std::max(best_o, o33.rows[r][4].real);
   CHECK(best_o > 70.0);
+  // The incremental OISVM, refitted, has the batch form's basis and margins up to rounding: the
+  // same accuracy tables, with its own stage keys (every evaluation stage is computed again).
+  o.overrides = {"params.depth_source=coded", "params.classifier=oisvm_online"};
+  o.out_dir = tmp + "/run4";
+  REQUIRE(RunLocal(o) == 0);
+  const auto prov4 = nlohmann::json::parse(ReadFile(tmp + "/run4/provenance.json"));
+  int computed_single = 0;
+  for (const auto& st : prov4["job_times"][0]["stages"])
+    computed_single += st["name"] == "ch3_single" && !st["reused"].get<bool>();
+  CHECK(computed_single == 28);
+  for (const char* t :
+       {"table_3_3_descriptor_cv_accuracy", "table_3_4_selected_descriptors",
+        "table_3_5_same_source_combinations", "table_3_6_different_source_combinations",
+        "table_3_7_3_8_best_results", "figure_3_5_pca_accuracy"}) {
+    INFO(t);
+    CHECK(ReadFile(tmp + "/run3/tables/" + t + ".csv") ==
+          ReadFile(tmp + "/run4/tables/" + t + ".csv"));
+  }
   std::filesystem::remove_all(tmp);
 }
