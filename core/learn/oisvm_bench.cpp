@@ -7,8 +7,11 @@
 //  - kernel evaluations per prediction: |B| for all classes together vs libsvm's SV union;
 //  - per-sample update cost of the online form vs retraining the batch form (OneVsAllOisvm) on
 //    the samples seen so far;
-//  - basis size and online error vs samples seen (CSV), and an eta sweep.
-// Outputs in --out: oisvm_summary.csv, oisvm_curve.csv, oisvm_eta_sweep.csv (byte-identical for a
+//  - basis size and online error vs samples seen (CSV), and an eta sweep;
+//  - a Chapter-3-like problem (exp-chi2 on 9-class histograms, 713 training frames as the default
+//    profile): batch training vs online training + Refit, and the per-frame update cost.
+// Outputs in --out: oisvm_summary.csv, oisvm_curve.csv, oisvm_eta_sweep.csv,
+// oisvm_chi2_9class.csv (byte-identical for a
 // seed whatever --threads) and oisvm_timings.csv (wall-clock, machine dependent).
 //
 // Usage: oisvm_bench [--n 20000] [--seed 2010] [--threads 1] [--out results/bench-oisvm]
@@ -21,11 +24,14 @@
 #include <string>
 #include <vector>
 
+#include "core/learn/chi2.h"
+#include "core/learn/learn_test_util.h"
 #include "core/learn/oisvm.h"
 #include "core/learn/oisvm_online.h"
 #include "core/learn/svm.h"
 #include "core/learn/toy2d.h"
 #include "core/util/error.h"
+#include "core/util/rng.h"
 #include "core/util/timer.h"
 
 namespace hribench::learn {
@@ -275,6 +281,66 @@ int Main(int argc, char** argv) {
                 Pct(r.online_error).c_str(), static_cast<long long>(r.kernel_evals), r.seconds);
   }
 
+  // 5. Chapter-3-like: exp-chi2 kernel on noisy 9-class histograms.
+  std::printf(
+      "\nexp-chi2, 9 classes, 713 training + 300 test histograms of 100 bins (class c peaks "
+      "on bins c and c + 9; A = mean training chi2), C 10\n");
+  std::printf("%6s %8s %8s %12s %12s %14s %12s %10s\n", "eta", "basis", "same", "batch_s",
+              "online_s", "per_frame_ms", "max|dm|", "acc");
+  std::ofstream ch3(args.out + "/oisvm_chi2_9class.csv");
+  ch3 << "eta,basis_size,same_basis_as_batch,max_abs_margin_difference_below_1e-6,accuracy\n";
+  {
+    Rng rng(DeriveSeed(args.seed, "chi2"));
+    std::vector<int> ytr(713), yte(300), peak(9);
+    for (int i = 0; i < 713; ++i) ytr[i] = static_cast<int>(rng.UniformInt(uint64_t{9}));
+    for (int i = 0; i < 300; ++i) yte[i] = static_cast<int>(rng.UniformInt(uint64_t{9}));
+    auto hist = [&](const std::vector<int>& y) {
+      FeatureMatrix h(static_cast<Eigen::Index>(y.size()), 100);
+      for (size_t i = 0; i < y.size(); ++i) {
+        for (int b = 0; b < 100; ++b) h(i, b) = static_cast<float>(rng.Uniform());
+        h(i, y[i]) += 0.7f;
+        h(i, y[i] + 9) += 0.7f;
+        h.row(i) /= h.row(i).sum();
+      }
+      return h;
+    };
+    const FeatureMatrix htr = hist(ytr), hte = hist(yte);
+    const Matrix dtr = Chi2DistanceMatrix(htr), dte = Chi2DistanceMatrix(hte, htr);
+    const double a = MeanPairDistance(dtr);
+    const Matrix k = ExpChi2Kernel(dtr, a), kt = ExpChi2Kernel(dte, a);
+    for (double eta : {0.1, 0.3, 0.5}) {
+      OisvmOptions bo;
+      bo.eta = eta;
+      Timer tb;
+      const OneVsAllOisvm batch = OneVsAllOisvm::Train(k, ytr, 9, bo);
+      const double batch_s = tb.Seconds();
+      OnlineOisvmOptions o;
+      o.eta = eta;
+      o.threads = args.threads;
+      OnlineOisvm m(9, o);
+      Timer to;
+      double last100 = 0.0;
+      for (int t = 0; t < 713; ++t) {
+        Timer one;
+        m.Add(ytr[t], [&](int i, int j) { return k(i, j); });
+        if (t >= 613) last100 += one.Seconds();
+      }
+      m.Refit();
+      const double online_s = to.Seconds();
+      const double diff = (m.Margins(kt) - batch.Margins(kt)).cwiseAbs().maxCoeff();
+      const double acc = testing::Accuracy(ArgMaxRows(m.Margins(kt)), yte);
+      const bool same = m.basis() == batch.basis();
+      ch3 << eta << "," << m.basis().size() << "," << same << "," << (diff < 1e-6) << "," << acc
+          << "\n";
+      timings << "chi2_9class_batch_train_eta_" << eta << ",713," << batch_s << "\n";
+      timings << "chi2_9class_online_train_refit_eta_" << eta << ",713," << online_s << "\n";
+      timings << "chi2_9class_online_add_mean_100_eta_" << eta << ",713," << last100 / 100 << "\n";
+      std::printf("%6.2f %8zu %8s %12.3f %12.3f %14.3f %12.2e %9s%%\n", eta, m.basis().size(),
+                  same ? "yes" : "no", batch_s, online_s, last100 / 100 * 1e3, diff,
+                  Pct(acc).c_str());
+    }
+  }
+
   std::ofstream summary(args.out + "/oisvm_summary.csv");
   summary << "metric,value\n"
           << "seed," << args.seed << "\nsamples_train," << ntr << "\nsamples_test," << nte
@@ -288,8 +354,10 @@ int Main(int argc, char** argv) {
             << "\nlibsvm_kernel_evals_per_prediction," << svm_svs;
   summary << "\ndogma_reported_basis," << kDogmaBasis << "\ndogma_reported_test_error,"
           << kDogmaError << "\n";
-  std::printf("\nwrote %s/{oisvm_summary,oisvm_curve,oisvm_eta_sweep,oisvm_timings}.csv\n",
-              args.out.c_str());
+  std::printf(
+      "\nwrote "
+      "%s/{oisvm_summary,oisvm_curve,oisvm_eta_sweep,oisvm_chi2_9class,oisvm_timings}.csv\n",
+      args.out.c_str());
   return 0;
 }
 
