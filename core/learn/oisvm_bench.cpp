@@ -15,7 +15,7 @@
 // seed whatever --threads) and oisvm_timings.csv (wall-clock, machine dependent).
 //
 // Usage: oisvm_bench [--n 20000] [--seed 2010] [--threads 1] [--out results/bench-oisvm]
-//                    [--no-libsvm] [--no-batch]
+//                    [--chi2-frames 713] [--no-libsvm] [--no-batch]
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -49,6 +49,7 @@ struct Args {
   uint64_t seed = 2010;
   int threads = 1;
   std::string out = "results/bench-oisvm";
+  int chi2_frames = 713;  // training histograms of the Chapter-3-like problem
   bool libsvm = true, batch = true;
 };
 
@@ -68,16 +69,21 @@ Args Parse(int argc, char** argv) {
       a.threads = std::atoi(value().c_str());
     } else if (k == "--out") {
       a.out = value();
+    } else if (k == "--chi2-frames") {
+      a.chi2_frames = std::atoi(value().c_str());
     } else if (k == "--no-libsvm") {
       a.libsvm = false;
     } else if (k == "--no-batch") {
       a.batch = false;
     } else {
       throw Error(StrCat("oisvm_bench: unknown argument ", k,
-                         " (expected --n, --seed, --threads, --out, --no-libsvm, --no-batch)"));
+                         " (expected --n, --seed, --threads, --out, --chi2-frames, --no-libsvm, "
+                         "--no-batch)"));
     }
   }
   if (a.n < 200) throw Error(StrCat("oisvm_bench: --n must be >= 200, got ", a.n));
+  if (a.chi2_frames < 150)
+    throw Error(StrCat("oisvm_bench: --chi2-frames must be >= 150, got ", a.chi2_frames));
   return a;
 }
 
@@ -282,17 +288,19 @@ int Main(int argc, char** argv) {
   }
 
   // 5. Chapter-3-like: exp-chi2 kernel on noisy 9-class histograms.
+  const int nf = args.chi2_frames;
   std::printf(
-      "\nexp-chi2, 9 classes, 713 training + 300 test histograms of 100 bins (class c peaks "
-      "on bins c and c + 9; A = mean training chi2), C 10\n");
+      "\nexp-chi2, 9 classes, %d training + 300 test histograms of 100 bins (class c peaks "
+      "on bins c and c + 9; A = mean training chi2), C 10\n",
+      nf);
   std::printf("%6s %8s %8s %12s %12s %14s %12s %10s\n", "eta", "basis", "same", "batch_s",
               "online_s", "per_frame_ms", "max|dm|", "acc");
   std::ofstream ch3(args.out + "/oisvm_chi2_9class.csv");
   ch3 << "eta,basis_size,same_basis_as_batch,max_abs_margin_difference_below_1e-6,accuracy\n";
   {
     Rng rng(DeriveSeed(args.seed, "chi2"));
-    std::vector<int> ytr(713), yte(300), peak(9);
-    for (int i = 0; i < 713; ++i) ytr[i] = static_cast<int>(rng.UniformInt(uint64_t{9}));
+    std::vector<int> ytr(nf), yte(300);
+    for (int i = 0; i < nf; ++i) ytr[i] = static_cast<int>(rng.UniformInt(uint64_t{9}));
     for (int i = 0; i < 300; ++i) yte[i] = static_cast<int>(rng.UniformInt(uint64_t{9}));
     auto hist = [&](const std::vector<int>& y) {
       FeatureMatrix h(static_cast<Eigen::Index>(y.size()), 100);
@@ -320,10 +328,10 @@ int Main(int argc, char** argv) {
       OnlineOisvm m(9, o);
       Timer to;
       double last100 = 0.0;
-      for (int t = 0; t < 713; ++t) {
+      for (int t = 0; t < nf; ++t) {
         Timer one;
         m.Add(ytr[t], [&](int i, int j) { return k(i, j); });
-        if (t >= 613) last100 += one.Seconds();
+        if (t >= nf - 100) last100 += one.Seconds();
       }
       m.Refit();
       const double online_s = to.Seconds();
@@ -332,9 +340,11 @@ int Main(int argc, char** argv) {
       const bool same = m.basis() == batch.basis();
       ch3 << eta << "," << m.basis().size() << "," << same << "," << (diff < 1e-6) << "," << acc
           << "\n";
-      timings << "chi2_9class_batch_train_eta_" << eta << ",713," << batch_s << "\n";
-      timings << "chi2_9class_online_train_refit_eta_" << eta << ",713," << online_s << "\n";
-      timings << "chi2_9class_online_add_mean_100_eta_" << eta << ",713," << last100 / 100 << "\n";
+      timings << "chi2_9class_batch_train_eta_" << eta << "," << nf << "," << batch_s << "\n";
+      timings << "chi2_9class_online_train_refit_eta_" << eta << "," << nf << "," << online_s
+              << "\n";
+      timings << "chi2_9class_online_add_mean_100_eta_" << eta << "," << nf << "," << last100 / 100
+              << "\n";
       std::printf("%6.2f %8zu %8s %12.3f %12.3f %14.3f %12.2e %9s%%\n", eta, m.basis().size(),
                   same ? "yes" : "no", batch_s, online_s, last100 / 100 * 1e3, diff,
                   Pct(acc).c_str());
