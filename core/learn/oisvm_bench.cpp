@@ -111,6 +111,9 @@ struct OnlineRun {
   int basis = 0;
   double test_error_last = 0.0, test_error_refit = 0.0, online_error = 0.0;
   int64_t kernel_evals = 0, refactorisations = 0;
+  // Drift of the incrementally updated state after the whole stream (detail runs only):
+  // max |K_BB^-1 K_BB - I| and max |H - H_fresh| / max |H_fresh| over the classes.
+  double gram_residual = -1.0, hessian_error = -1.0;
   int refit_iterations = 0;
   double seconds = 0.0;
   std::vector<double> add_seconds;  // per sample (only when timed)
@@ -150,6 +153,28 @@ OnlineRun RunOnline(const NoisyHalfplane& p, double eta, int threads, bool detai
   r.seconds = total.Seconds();
   r.test_error_refit = TestError(p, m);
   r.refactorisations = m.refactorisations();
+  if (detail) {
+    const int d = r.basis;
+    Matrix kbb(d, d), zs(ntr, d + 1);
+    for (int j = 0; j < d; ++j)
+      for (int k = 0; k < d; ++k) kbb(j, k) = kernel(m.basis()[j], m.basis()[k]);
+    r.gram_residual = (m.GramInverse() * kbb - Matrix::Identity(d, d)).cwiseAbs().maxCoeff();
+    for (int i = 0; i < ntr; ++i) {
+      zs(i, 0) = 1.0;
+      for (int j = 0; j < d; ++j) zs(i, j + 1) = kernel(i, m.basis()[j]);
+    }
+    r.hessian_error = 0.0;
+    for (int c = 0; c < 2; ++c) {
+      const std::vector<int> act = m.ActiveSet(c);
+      Matrix za(static_cast<Eigen::Index>(act.size()), d + 1);
+      for (size_t a = 0; a < act.size(); ++a) za.row(a) = zs.row(act[a]);
+      Matrix h = kC * za.transpose() * za;
+      h(0, 0) += m.options().bias_ridge;
+      h.bottomRightCorner(d, d) += kbb;
+      r.hessian_error = std::max(
+          r.hessian_error, (m.Hessian(c) - h).cwiseAbs().maxCoeff() / h.cwiseAbs().maxCoeff());
+    }
+  }
   return r;
 }
 
@@ -187,6 +212,10 @@ int Main(int argc, char** argv) {
       Pct(main_run.test_error_refit).c_str(), main_run.refit_iterations,
       Pct(main_run.online_error).c_str(), static_cast<long long>(main_run.kernel_evals),
       static_cast<long long>(main_run.refactorisations), main_run.seconds);
+  std::printf(
+      "drift of the updated state after %d samples: max |Kinv K - I| %.2e, Hessian "
+      "relative error %.2e\n",
+      ntr, main_run.gram_residual, main_run.hessian_error);
   std::printf("DOGMA demo (MATLAB, its own draw): basis %d, test error %s%%\n", kDogmaBasis,
               Pct(kDogmaError).c_str());
   {
@@ -358,7 +387,9 @@ int Main(int argc, char** argv) {
           << "\noisvm_test_error_last," << main_run.test_error_last << "\noisvm_test_error_refit,"
           << main_run.test_error_refit << "\noisvm_online_error," << main_run.online_error
           << "\noisvm_train_kernel_evals," << main_run.kernel_evals << "\noisvm_refactorisations,"
-          << main_run.refactorisations << "\noisvm_kernel_evals_per_prediction," << main_run.basis;
+          << main_run.refactorisations << "\noisvm_kernel_evals_per_prediction," << main_run.basis
+          << "\noisvm_gram_inverse_residual," << main_run.gram_residual
+          << "\noisvm_hessian_relative_error," << main_run.hessian_error;
   if (args.libsvm)
     summary << "\nlibsvm_svs," << svm_svs << "\nlibsvm_test_error," << svm_error
             << "\nlibsvm_kernel_evals_per_prediction," << svm_svs;
