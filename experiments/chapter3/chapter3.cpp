@@ -916,6 +916,102 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
                  " MiB as float (", 2 * dist_bytes / 1048576.0, " MiB as double); ", specs.size(),
                  " descriptors are streamed one at a time instead of held together"));
 
+  // ---- continuous learning (issue 19; only with params.classifier = oisvm_online) ----
+  // The online OISVM of the best single descriptor (highest CV mean) learns the training
+  // sequences one after the other (training1, then 2, then 3), the setting the thesis motivates
+  // OISVMs with (3.1). After each sequence: test accuracy of the online coefficients as they are
+  // and after Refit, and of the batch OISVM retrained on the sequences so far, with the update and
+  // retraining times. The kernel normaliser A is the mean training chi2 over all training
+  // sequences, as in every other evaluation (a robot learning online would fix it earlier).
+  json jcont;
+  if (so.online) {
+    size_t best = 0;
+    for (size_t s = 1; s < cands.size(); ++s)
+      if (cands[s].accuracy > cands[best].accuracy) best = s;
+    std::vector<size_t> seq_end;  // training frames are contiguous per sequence, in order
+    for (size_t i = 0; i < ntr; ++i) {
+      HRIBENCH_CHECK(i == 0 || seq_ids[i] >= seq_ids[i - 1]);
+      if (i + 1 == ntr || seq_ids[i + 1] != seq_ids[i]) seq_end.push_back(i + 1);
+    }
+    const size_t nt = tests.size(), cols = 5 + 3 * nt;
+    StageSpec spec = eval_spec("ch3_continual", {hist_hash[best]});
+    spec.params["descriptor"] = Value(specs[best].Name());
+    const Artifact art = ctx.Stage(spec, [&] {
+      DistPair d = distances(best);
+      Matrix k = d.train.cast<double>(), kt = d.test.cast<double>();
+      d = DistPair();
+      const double a = learn::MeanPairDistance(k);
+      learn::ExpChi2KernelInPlace(&k, a > 0 ? a : 1.0);
+      learn::ExpChi2KernelInPlace(&kt, a > 0 ? a : 1.0);
+      learn::OnlineOisvmOptions oo;
+      oo.c = so.oisvm_options.c;
+      oo.eta = so.oisvm_options.eta;
+      oo.max_newton = so.oisvm_options.max_newton;
+      oo.threads = threads;
+      learn::OnlineOisvm online(classes, oo);
+      auto kernel = [&](int i, int j) { return k(i, j); };
+      auto accuracies = [&](const Matrix& margins, double* out) {
+        Eigen::Index off = 0;
+        for (size_t t = 0; t < nt; ++t) {
+          const auto rows = static_cast<Eigen::Index>(y_test[t].size());
+          out[t] =
+              100.0 * eval::Accuracy(learn::ArgMaxRows(margins.middleRows(off, rows)), y_test[t]);
+          off += rows;
+        }
+      };
+      Matrix table(static_cast<Eigen::Index>(seq_end.size()), static_cast<Eigen::Index>(cols));
+      std::vector<double> acc(nt);
+      size_t begin = 0;
+      for (size_t q = 0; q < seq_end.size(); ++q) {
+        Timer tu;
+        for (size_t i = begin; i < seq_end[q]; ++i) online.Add(y_train[i], kernel);
+        const double update_s = tu.Seconds();
+        begin = seq_end[q];
+        table(q, 0) = static_cast<double>(seq_end[q]);
+        table(q, 1) = static_cast<double>(online.basis().size());
+        table(q, 2) = update_s;
+        accuracies(online.Margins(kt), acc.data());
+        for (size_t t = 0; t < nt; ++t) table(q, 5 + t) = acc[t];
+        learn::OnlineOisvm refitted = online;
+        Timer tr;
+        refitted.Refit();
+        table(q, 3) = tr.Seconds();
+        accuracies(refitted.Margins(kt), acc.data());
+        for (size_t t = 0; t < nt; ++t) table(q, 5 + nt + t) = acc[t];
+        const auto n = static_cast<Eigen::Index>(seq_end[q]);
+        const std::vector<int> y(y_train.begin(), y_train.begin() + n);
+        Timer tb;
+        const learn::OneVsAllOisvm batch =
+            learn::OneVsAllOisvm::Train(k.topLeftCorner(n, n), y, classes, so.oisvm_options);
+        table(q, 4) = tb.Seconds();
+        accuracies(batch.Margins(kt.leftCols(n)), acc.data());
+        for (size_t t = 0; t < nt; ++t) table(q, 5 + 2 * nt + t) = acc[t];
+      }
+      return learn::SerializeMatrix(table);
+    });
+    const Matrix table = learn::DeserializeMatrix(art.data);
+    if (table.rows() != static_cast<Eigen::Index>(seq_end.size()) ||
+        table.cols() != static_cast<Eigen::Index>(cols))
+      throw Error("chapter3: malformed ch3_continual artifact");
+    const std::vector<std::string> train_names = ctx.StrList("dataset.training");
+    jcont = {{"descriptor", specs[best].Name()}, {"steps", json::array()}};
+    for (Eigen::Index q = 0; q < table.rows(); ++q) {
+      json step = {{"after", train_names.at(static_cast<size_t>(q))},
+                   {"frames", table(q, 0)},
+                   {"basis", table(q, 1)},
+                   {"update_s", table(q, 2)},
+                   {"refit_s", table(q, 3)},
+                   {"batch_retrain_s", table(q, 4)}};
+      for (size_t t = 0; t < nt; ++t)
+        step[test_names[t]] = {{"online", table(q, 5 + t)},
+                               {"refit", table(q, 5 + nt + t)},
+                               {"batch", table(q, 5 + 2 * nt + t)}};
+      jcont["steps"].push_back(step);
+    }
+    ctx.Log(StrCat("continuous learning on ", specs[best].Name(), ": ", table.rows(),
+                   " training sequences", art.reused ? " (cached)" : ""));
+  }
+
   // ---- selection (Table 3.4) ----
   eval::SelectionOptions selo;
   selo.boundaries = ctx.RealList("params.selection.intervals");
@@ -1296,28 +1392,30 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
   for (size_t i = 0; i < ntr; ++i) ++fold_counts[folds[i]][y_train[i]];
 
   const char* online = so.online ? "online " : "";
-  return {{"categories", imageclef::Categories(edition)},
-          {"tests", test_names},
-          {"train_frames", ntr},
-          {"test_frames", test_all.size()},
-          {"descriptors", jdesc},
-          {"selected", jsel},
-          {"combinations", jcomb},
-          {"pca", jpca},
-          {"fold_class_counts", fold_counts},
-          {"frame_timings", jtime},
-          {"classifier",
-           so.oisvm ? StrCat(online, "OISVM (eta ", so.oisvm_options.eta, ", C ", so.svm.c, ")")
-                    : StrCat("libsvm C-SVC (C ", so.svm.c, ")")},
-          {"timing_s",
-           {{"dictionaries", t_dict},
-            {"words", t_words},
-            {"distances", t_dist},
-            {"single", t_single},
-            {"combinations", t_comb},
-            {"frame_timings", t_timing},
-            {"pca", t_pca},
-            {"total", total.Seconds()}}}};
+  json result = {{"categories", imageclef::Categories(edition)},
+                 {"tests", test_names},
+                 {"train_frames", ntr},
+                 {"test_frames", test_all.size()},
+                 {"descriptors", jdesc},
+                 {"selected", jsel},
+                 {"combinations", jcomb},
+                 {"pca", jpca},
+                 {"fold_class_counts", fold_counts},
+                 {"frame_timings", jtime},
+                 {"classifier", so.oisvm ? StrCat(online, "OISVM (eta ", so.oisvm_options.eta,
+                                                  ", C ", so.svm.c, ")")
+                                         : StrCat("libsvm C-SVC (C ", so.svm.c, ")")},
+                 {"timing_s",
+                  {{"dictionaries", t_dict},
+                   {"words", t_words},
+                   {"distances", t_dist},
+                   {"single", t_single},
+                   {"combinations", t_comb},
+                   {"frame_timings", t_timing},
+                   {"pca", t_pca},
+                   {"total", total.Seconds()}}}};
+  if (so.online) result["continual"] = jcont;  // absent at the defaults: results unchanged
+  return result;
 }
 
 AggregateOutput Chapter3Experiment::Aggregate(const std::vector<JobOutcome>& jobs) const {
@@ -1812,6 +1910,43 @@ AggregateOutput Chapter3Experiment::Aggregate(const std::vector<JobOutcome>& job
   } catch (const Error& e) {
     out.findings.push_back(
         StrCat("Selection rule on the thesis Table 3.3 not checked: ", e.what()));
+  }
+
+  // Continuous learning (issue 19; only with params.classifier = oisvm_online).
+  if (r.contains("continual")) {
+    const json& c = r["continual"];
+    Table ta, tt;
+    ta.name = "table_continuous_learning";
+    ta.title = StrCat(
+        "Continuous learning (not a thesis table): test accuracy (%) of the online "
+        "OISVM of ",
+        c["descriptor"].get<std::string>(),
+        " after each training sequence (as learnt, after Refit) and of the batch "
+        "OISVM retrained on the sequences so far");
+    tt.name = "table_continuous_learning_times";
+    tt.title =
+        "Continuous learning: seconds to update the online OISVM with a sequence, to refit "
+        "it, and to retrain the batch OISVM on the sequences so far (this machine)";
+    tt.timing = true;
+    ta.columns = {col("after", 0), col("frames", 0), col("basis", 0)};
+    for (const auto& t : tn)
+      for (const char* k : {"online", "refit", "batch"})
+        ta.columns.push_back(col(StrCat(t, "_", k)));
+    tt.columns = {col("after", 0), col("frames", 0), col("update_s", 3, "s"),
+                  col("refit_s", 3, "s"), col("batch_retrain_s", 3, "s")};
+    for (const auto& st : c["steps"]) {
+      std::vector<Cell> row = {st["after"].get<std::string>(),
+                               static_cast<int>(st["frames"].get<double>()),
+                               static_cast<int>(st["basis"].get<double>())};
+      for (const auto& t : tn)
+        for (const char* k : {"online", "refit", "batch"}) row.push_back(st[t][k].get<double>());
+      ta.AddRow(row);
+      tt.AddRow({st["after"].get<std::string>(), static_cast<int>(st["frames"].get<double>()),
+                 st["update_s"].get<double>(), st["refit_s"].get<double>(),
+                 st["batch_retrain_s"].get<double>()});
+    }
+    out.tables.push_back(ta);
+    out.tables.push_back(tt);
   }
 
   out.findings.push_back(StrCat("Selection kept ", r["selected"].size(), " of ", desc.size(),

@@ -160,5 +160,21 @@ TEST_CASE("chapter3 end to end on a tiny generated sequence set") {
     CHECK(ReadFile(tmp + "/run3/tables/" + t + ".csv") ==
           ReadFile(tmp + "/run4/tables/" + t + ".csv"));
   }
+  // Continuous learning: one row per training sequence, frames growing; after each sequence the
+  // refitted online model scores what the batch OISVM retrained on the same frames scores.
+  const Table cl = ReadCsvTable(tmp + "/run4/tables/table_continuous_learning.csv");
+  REQUIRE(cl.rows.size() >= 2);
+  for (size_t r = 0; r < cl.rows.size(); ++r) {
+    const int frames = std::stoi(cl.Format(r, cl.ColumnIndex("frames")));
+    if (r > 0) CHECK(frames > std::stoi(cl.Format(r - 1, cl.ColumnIndex("frames"))));
+    CHECK(std::stoi(cl.Format(r, cl.ColumnIndex("basis"))) <= frames);
+    for (const char* t : {"test1", "test2"}) {
+      INFO("row " << r << " " << t);
+      CHECK(cl.Format(r, cl.ColumnIndex(StrCat(t, "_refit"))) ==
+            cl.Format(r, cl.ColumnIndex(StrCat(t, "_batch"))));
+    }
+  }
+  CHECK(std::filesystem::exists(tmp + "/run4/tables/table_continuous_learning_times.csv"));
+  CHECK(!std::filesystem::exists(tmp + "/run3/tables/table_continuous_learning.csv"));
   std::filesystem::remove_all(tmp);
 }
