@@ -82,6 +82,7 @@ void OnlineOisvm::Reserve(int rows, int cols) {
   const Eigen::Index cap_r = Capacity(rows), cap_c = Capacity(cols + 1);
   GrowMatrix(z_, cap_r, cap_c, n_, d);
   GrowMatrix(kinv_, cap_c, cap_c, d, d);
+  GrowMatrix(lk_, cap_c, cap_c, d, d);
   for (ClassState& s : classes_) {
     GrowMatrix(s.l, cap_c, cap_c, d + 1, d + 1);
     GrowVector(s.ss, cap_c, d + 1);
@@ -108,13 +109,18 @@ OnlineOisvmStep OnlineOisvm::Add(int label, const KernelFn& kernel) {
   const double ktt = kernel(t, t);
   step.kernel_evals = d + 1;
 
-  // ALD test from the Gram inverse.
-  Eigen::VectorXd a;
+  // ALD test: delta = K(x, x) - k^T K_BB^-1 k, from the Cholesky factor of K_BB (as the batch
+  // form, stable when K_BB is ill-conditioned) or from the Gram inverse (as DOGMA).
+  Eigen::VectorXd a, zl;
   if (d == 0) {
     step.delta = ktt;
-  } else {
+  } else if (options_.ald_from_inverse) {
     a = kinv_.topLeftCorner(d, d) * z_.row(t).head(d).transpose();
     step.delta = ktt - z_.row(t).head(d).dot(a);
+  } else {
+    zl = z_.row(t).head(d).transpose();
+    lk_.topLeftCorner(d, d).triangularView<Eigen::Lower>().solveInPlace(zl);
+    step.delta = ktt - zl.squaredNorm();
   }
   n_ = t + 1;
   for (ClassState& s : classes_) s.active.push_back(0);
@@ -137,12 +143,25 @@ OnlineOisvmStep OnlineOisvm::Add(int label, const KernelFn& kernel) {
     step.kernel_evals += t;
     if (d == 0) {
       kinv_(0, 0) = 1.0 / ktt;
+      lk_(0, 0) = std::sqrt(ktt);
     } else {
+      // Both factorisations grow by their bordered updates, whichever one decided.
+      const Eigen::VectorXd kb = z_.row(t).head(d).transpose();
+      if (a.size() == 0) a = kinv_.topLeftCorner(d, d) * kb;
+      if (zl.size() == 0) {
+        zl = kb;
+        lk_.topLeftCorner(d, d).triangularView<Eigen::Lower>().solveInPlace(zl);
+      }
+      const double inv_delta = ktt - kb.dot(a), chol_delta = ktt - zl.squaredNorm();
+      lk_.row(d).head(d) = zl.transpose();
+      lk_.col(d).head(d).setZero();
+      lk_(d, d) = std::sqrt(chol_delta > 0.0 ? chol_delta : inv_delta);
+      const double sd = inv_delta > 0.0 ? inv_delta : chol_delta;
       auto inv = kinv_.topLeftCorner(d, d);
-      inv.noalias() += (a / step.delta) * a.transpose();
-      kinv_.row(d).head(d) = -a.transpose() / step.delta;
-      kinv_.col(d).head(d) = -a / step.delta;
-      kinv_(d, d) = 1.0 / step.delta;
+      inv.noalias() += (a / sd) * a.transpose();
+      kinv_.row(d).head(d) = -a.transpose() / sd;
+      kinv_.col(d).head(d) = -a / sd;
+      kinv_(d, d) = 1.0 / sd;
     }
     basis_.push_back(t);
     ParallelFor(classes_.size(), options_.threads,
@@ -223,10 +242,20 @@ void OnlineOisvm::Rebuild(ClassState& s, int cls) {
     ss += Y(cls, i) * zi;
   }
   Eigen::LLT<Matrix, Eigen::Lower> llt(h);  // reads the lower triangle only
-  HRIBENCH_CHECK_MSG(llt.info() == Eigen::Success, "oisvm: Hessian not positive definite");
+  // A nearly flat kernel with a tiny eta makes the bias column nearly a combination of the basis
+  // columns: H is then singular to rounding. Add the smallest diagonal jitter that works.
+  double jitter = 1e-14 * h.diagonal().cwiseAbs().maxCoeff();
+  for (int k = 0; llt.info() != Eigen::Success; ++k, jitter *= 10.0) {
+    if (k == 8)
+      throw Error(StrCat("oisvm: Hessian not positive definite with ", basis_.size(),
+                         " basis vectors even with diagonal jitter ", jitter, " (eta ",
+                         options_.eta, " too small for this kernel?)"));
+    h.diagonal().array() += jitter;
+    llt.compute(h);
+  }
   s.l.topLeftCorner(d + 1, d + 1) = llt.matrixL();
   s.ss.head(d + 1) = ss;
-  ++refactorisations_;
+  ++s.rebuilds;
 }
 
 int OnlineOisvm::Newton(ClassState& s, int cls, int max_iterations) {
@@ -310,6 +339,12 @@ OneVsAllOisvm OnlineOisvm::ToBatchModel() const {
   return OneVsAllOisvm::FromParts(basis_, beta, bias, n_, options_.max_newton);
 }
 
+int64_t OnlineOisvm::refactorisations() const {
+  int64_t total = 0;
+  for (const ClassState& s : classes_) total += s.rebuilds;
+  return total;
+}
+
 Matrix OnlineOisvm::GramInverse() const {
   const Eigen::Index d = static_cast<Eigen::Index>(basis_.size());
   return kinv_.topLeftCorner(d, d);
@@ -334,23 +369,27 @@ Eigen::VectorXd OnlineOisvm::Coefficients(int c) const {
 
 std::string OnlineOisvm::Summary() const {
   return StrCat(num_classes(), " classes, basis of ", basis_.size(), " of ", n_, " samples seen, ",
-                mistakes_, " online mistakes, ", refactorisations_, " refactorisations");
+                mistakes_, " online mistakes, ", refactorisations(), " refactorisations");
 }
 
-// Parts: header, labels, basis, z, K_BB^-1, then per class L, [ss x], [active; positives].
+// Parts: header, labels, basis, z, K_BB^-1, chol(K_BB), then per class L, [ss x],
+// [active; positives].
 std::string OnlineOisvm::Serialize() const {
   const Eigen::Index d = static_cast<Eigen::Index>(basis_.size()), m = d + 1;
-  Matrix head(1, 11);
+  Matrix head(1, 12);
   head << 1, n_, static_cast<double>(d), num_classes(), options_.c, options_.eta,
       options_.max_newton, options_.bias_ridge, static_cast<double>(mistakes_),
-      static_cast<double>(kernel_evals_), static_cast<double>(refactorisations_);
+      static_cast<double>(kernel_evals_), static_cast<double>(refactorisations()),
+      options_.ald_from_inverse ? 1.0 : 0.0;
   Matrix labels(n_, 1), basis(d, 1);
   for (int i = 0; i < n_; ++i) labels(i, 0) = labels_[i];
   for (Eigen::Index j = 0; j < d; ++j) basis(j, 0) = basis_[j];
-  std::vector<std::string> parts{SerializeMatrix(head), SerializeMatrix(labels),
+  std::vector<std::string> parts{SerializeMatrix(head),
+                                 SerializeMatrix(labels),
                                  SerializeMatrix(basis),
                                  SerializeMatrix(Matrix(z_.topLeftCorner(n_, d))),
-                                 SerializeMatrix(Matrix(kinv_.topLeftCorner(d, d)))};
+                                 SerializeMatrix(Matrix(kinv_.topLeftCorner(d, d))),
+                                 SerializeMatrix(Matrix(lk_.topLeftCorner(d, d)))};
   for (const ClassState& s : classes_) {
     Matrix vec(m, 2), act(n_ + 1, 1);
     vec.col(0) = s.ss.head(m);
@@ -366,29 +405,31 @@ std::string OnlineOisvm::Serialize() const {
 
 OnlineOisvm OnlineOisvm::Deserialize(const std::string& bytes) {
   const std::vector<std::string> parts = UnpackParts(bytes, "online oisvm");
-  if (parts.size() < 5) throw Error("online oisvm: fewer than 5 parts");
+  if (parts.size() < 6) throw Error("online oisvm: fewer than 6 parts");
   const Matrix head = DeserializeMatrix(parts[0]);
-  if (head.rows() != 1 || head.cols() != 11 || head(0, 0) != 1)
+  if (head.rows() != 1 || head.cols() != 12 || head(0, 0) != 1)
     throw Error("online oisvm: bad header (expected version 1)");
   const int n = static_cast<int>(head(0, 1)), d = static_cast<int>(head(0, 2));
   const int classes = static_cast<int>(head(0, 3));
   if (n < 0 || d < 0 || d > n || classes < 1 ||
-      parts.size() != 5 + 3 * static_cast<size_t>(classes))
+      parts.size() != 6 + 3 * static_cast<size_t>(classes))
     throw Error("online oisvm: inconsistent sizes in the header");
   OnlineOisvm o;
   o.options_.c = head(0, 4);
   o.options_.eta = head(0, 5);
   o.options_.max_newton = static_cast<int>(head(0, 6));
   o.options_.bias_ridge = head(0, 7);
+  o.options_.ald_from_inverse = head(0, 11) != 0.0;
   const std::string err = o.options_.Check();
   if (!err.empty()) throw Error("online oisvm: " + err);
   o.mistakes_ = static_cast<int64_t>(head(0, 8));
   o.kernel_evals_ = static_cast<int64_t>(head(0, 9));
-  o.refactorisations_ = static_cast<int64_t>(head(0, 10));
   const Matrix labels = DeserializeMatrix(parts[1]), basis = DeserializeMatrix(parts[2]);
   const Matrix z = DeserializeMatrix(parts[3]), kinv = DeserializeMatrix(parts[4]);
+  const Matrix lk = DeserializeMatrix(parts[5]);
   if (labels.rows() != n || labels.cols() != 1 || basis.rows() != d || basis.cols() != 1 ||
-      z.rows() != n || z.cols() != d || kinv.rows() != d || kinv.cols() != d)
+      z.rows() != n || z.cols() != d || kinv.rows() != d || kinv.cols() != d || lk.rows() != d ||
+      lk.cols() != d)
     throw Error("online oisvm: inconsistent matrix sizes");
   for (int i = 0; i < n; ++i) {
     const int l = static_cast<int>(labels(i, 0));
@@ -406,11 +447,12 @@ OnlineOisvm OnlineOisvm::Deserialize(const std::string& bytes) {
   o.n_ = n;
   o.z_.topLeftCorner(n, d) = z;
   o.kinv_.topLeftCorner(d, d) = kinv;
+  o.lk_.topLeftCorner(d, d) = lk;
   for (int c = 0; c < classes; ++c) {
     ClassState& s = o.classes_[c];
-    const Matrix l = DeserializeMatrix(parts[5 + 3 * c]);
-    const Matrix vec = DeserializeMatrix(parts[6 + 3 * c]);
-    const Matrix act = DeserializeMatrix(parts[7 + 3 * c]);
+    const Matrix l = DeserializeMatrix(parts[6 + 3 * c]);
+    const Matrix vec = DeserializeMatrix(parts[7 + 3 * c]);
+    const Matrix act = DeserializeMatrix(parts[8 + 3 * c]);
     if (l.rows() != d + 1 || l.cols() != d + 1 || vec.rows() != d + 1 || vec.cols() != 2 ||
         act.rows() != n + 1 || act.cols() != 1)
       throw Error(StrCat("online oisvm: class ", c, " is malformed"));
@@ -420,6 +462,7 @@ OnlineOisvm OnlineOisvm::Deserialize(const std::string& bytes) {
     for (int i = 0; i < n; ++i) s.active.push_back(act(i, 0) != 0.0);
     s.positives = static_cast<int64_t>(act(n, 0));
   }
+  o.classes_[0].rebuilds = static_cast<int64_t>(head(0, 10));  // the total, kept on class 0
   return o;
 }
 

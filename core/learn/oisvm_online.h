@@ -5,11 +5,14 @@
 // sample at a time and, after Refit(), reaches the same basis and margins (OneVsAllOisvm).
 //
 // Samples arrive one by one (index t = 0, 1, ... in arrival order). For each sample x_t:
-//  1. Independence (ALD) test against the basis B, from the basis Gram inverse K_BB^-1:
+//  1. Independence (ALD) test against the basis B:
 //       a = K_BB^-1 k_B(x_t),  delta_t = K(x_t, x_t) - k_B(x_t)^T a          (paper Eq. 4)
 //     delta_t is the squared distance of phi(x_t) from span(phi(B)) in feature space. When
 //     delta_t > eta, x_t joins B and K_BB^-1 grows by the bordered rank-one update
-//       K_BB^-1 <- [K_BB^-1 + a a^T / delta, -a / delta; -a^T / delta, 1 / delta].
+//       K_BB^-1 <- [K_BB^-1 + a a^T / delta, -a / delta; -a^T / delta, 1 / delta],
+//     and the Cholesky factor L_K of K_BB by the row [(L_K^-1 k_B(x_t))^T, sqrt(delta)].
+//     delta_t is computed as K(x_t, x_t) - |L_K^-1 k_B(x_t)|^2 by default (as the batch form:
+//     stable for an ill-conditioned K_BB) or from K_BB^-1 (DOGMA; options.ald_from_inverse).
 //  2. Online prediction with the current coefficients (counted as an online mistake or not).
 //  3. Per class c (one-vs-all: y = +1 for class c, -1 for every other class; the basis is shared
 //     by all classes because the ALD test does not look at labels), the objective over every
@@ -50,6 +53,11 @@ struct OnlineOisvmOptions {
   // Regulariser of the bias in the Hessian, kernel units: keeps H positive definite while no
   // sample violates the margin (DOGMA uses 1e-10). Numerical only; changes margins by ~r / (C |S|).
   double bias_ridge = 1e-10;
+  // ALD test from the Gram inverse K_BB^-1 (DOGMA's way) instead of the Cholesky factor of K_BB
+  // (the batch form's way). Both are kept up to date by bordered updates; they decide alike unless
+  // K_BB is ill-conditioned (eta below ~1e-6 with a Gaussian kernel), where the inverse loses
+  // accuracy and rejects samples the factor keeps (tested: the factor matches the batch form).
+  bool ald_from_inverse = false;
   // Threads for the per-class updates (<= 0: all cores). Results do not depend on it.
   int threads = 1;
   // Empty when valid, else what is wrong.
@@ -103,7 +111,7 @@ class OnlineOisvm {
   int64_t mistakes() const { return mistakes_; }
   int64_t kernel_evals() const { return kernel_evals_; }
   // Times a Cholesky downdate lost positive definiteness and H was rebuilt from scratch instead.
-  int64_t refactorisations() const { return refactorisations_; }
+  int64_t refactorisations() const;
 
   // Diagnostics for tests: the basis Gram inverse (|B| x |B|), class `c`'s Hessian L L^T
   // ((|B|+1) x (|B|+1), bias first), its active set (sorted arrival indices), its coefficients
@@ -130,6 +138,7 @@ class OnlineOisvm {
     Eigen::VectorXd x;         // [b; beta], capacity-sized; d+1 in use
     std::vector<char> active;  // per sample seen
     int64_t positives = 0;     // samples of this class seen
+    int64_t rebuilds = 0;      // Rebuild() calls (per class: classes are updated in parallel)
   };
   OnlineOisvm() = default;
   void Reserve(int rows, int cols);
@@ -146,8 +155,9 @@ class OnlineOisvm {
   std::vector<int> basis_;   // arrival indices
   Matrix z_;                 // capacity-sized; (n_ x d) in use: z_(i, j) = K(x_i, b_j)
   Matrix kinv_;              // capacity-sized; (d x d) in use: K_BB^-1
+  Matrix lk_;                // capacity-sized; (d x d) in use: lower Cholesky factor of K_BB
   std::vector<ClassState> classes_;
-  int64_t mistakes_ = 0, kernel_evals_ = 0, refactorisations_ = 0;
+  int64_t mistakes_ = 0, kernel_evals_ = 0;
 };
 
 }  // namespace hribench::learn

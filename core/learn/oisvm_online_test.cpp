@@ -187,6 +187,35 @@ TEST_CASE("Online OISVM after Refit: the batch form's basis and margins") {
   }
 }
 
+TEST_CASE("Online OISVM: ALD from the Cholesky factor keeps the batch basis at tiny eta") {
+  // eta 1e-8 with a Gaussian kernel: K_BB's smallest eigenvalue is ~1e-13, the Gram inverse has
+  // lost most of its digits; the Cholesky factor (default) still decides like the batch form.
+  const NoisyHalfplane p = MakeNoisyHalfplane(1200, 0.1, 3);
+  const int n = 600;
+  Matrix k(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) k(i, j) = GaussianKernel(p.x, i, p.x, j, 1.0);
+  const std::vector<int> y(p.label.begin(), p.label.begin() + n);
+  auto kernel = [&](int i, int j) { return k(i, j); };
+  for (double eta : {1e-2, 1e-8}) {
+    OisvmOptions bo;
+    bo.eta = eta;
+    bo.c = 100.0;
+    const OneVsAllOisvm batch = OneVsAllOisvm::Train(k, y, 2, bo);
+    OnlineOisvmOptions o;
+    o.eta = eta;
+    o.c = 100.0;
+    OnlineOisvm chol(2, o);
+    o.ald_from_inverse = true;
+    OnlineOisvm inv(2, o);
+    for (int t = 0; t < n; ++t) chol.Add(y[t], kernel), inv.Add(y[t], kernel);
+    INFO("eta " << eta << ": batch " << batch.basis().size() << ", Cholesky " << chol.basis().size()
+                << ", Gram inverse " << inv.basis().size());
+    CHECK(chol.basis() == batch.basis());
+    if (eta > 1e-3) CHECK(inv.basis() == batch.basis());  // well conditioned: both agree
+  }
+}
+
 TEST_CASE("Online OISVM: exact serialisation, learning continues bit for bit, any thread count") {
   const auto [ytr, yte, k, kt] = hribench::learn::testing::ToyKernels(160, 30, 6, 0.6, 4);
   auto kernel = [&](int i, int j) { return k(i, j); };
