@@ -216,6 +216,35 @@ TEST_CASE("Online OISVM: ALD from the Cholesky factor keeps the batch basis at t
   }
 }
 
+TEST_CASE("Online OISVM: a lost downdate rebuilds the Hessian, which stays exact") {
+  // C 1e6 on an ill-conditioned basis: some Cholesky downdates lose positive definiteness and H
+  // is rebuilt from scratch; afterwards the factor still equals H built here from the kernel.
+  const NoisyHalfplane p = MakeNoisyHalfplane(1200, 0.1, 3);
+  const int n = 600;
+  auto kernel = [&](int i, int j) { return GaussianKernel(p.x, i, p.x, j, 1.0); };
+  OnlineOisvmOptions o;
+  o.eta = 1e-6;
+  o.c = 1e6;
+  OnlineOisvm m(2, o);
+  for (int t = 0; t < n; ++t) m.Add(p.label[t], kernel);
+  m.Refit();
+  CHECK(m.refactorisations() > 0);
+  const int d = static_cast<int>(m.basis().size());
+  for (int c = 0; c < 2; ++c) {
+    Matrix h = Matrix::Zero(d + 1, d + 1);
+    h(0, 0) = o.bias_ridge;
+    for (int j = 0; j < d; ++j)
+      for (int k = 0; k < d; ++k) h(j + 1, k + 1) = kernel(m.basis()[j], m.basis()[k]);
+    Eigen::VectorXd z(d + 1);
+    for (int i : m.ActiveSet(c)) {
+      z[0] = 1.0;
+      for (int j = 0; j < d; ++j) z[j + 1] = kernel(i, m.basis()[j]);
+      h += o.c * z * z.transpose();
+    }
+    CHECK((m.Hessian(c) - h).cwiseAbs().maxCoeff() < 1e-8 * h.cwiseAbs().maxCoeff());
+  }
+}
+
 TEST_CASE("Online OISVM: exact serialisation, learning continues bit for bit, any thread count") {
   const auto [ytr, yte, k, kt] = hribench::learn::testing::ToyKernels(160, 30, 6, 0.6, 4);
   auto kernel = [&](int i, int j) { return k(i, j); };
