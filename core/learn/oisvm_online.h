@@ -23,13 +23,17 @@
 //       H = diag(r, K_BB) + C sum_{i in S} z_i z_i^T,   [b; beta] = C H^-1 sum_{i in S} y_i z_i,
 //     r = options.bias_ridge (numerical only). The Cholesky factor of H is kept across samples and
 //     changed by rank-one updates (a sample enters S) and downdates (it leaves S), and grows by one
-//     bordered row when the basis grows; it is never refactorised per sample. As in the paper,
+//     bordered row when the basis grows; it is not refactorised per sample (only when a downdate
+//     loses positive definiteness, e.g. C 1e6 on an ill-conditioned basis: then H is rebuilt
+//     from the kernel rows, with the smallest diagonal jitter that factorises, and
+//     refactorisations() counts it; 0 on DOGMA's problem). As in the paper,
 //     Newton runs only when x_t violates the margin (y_t f(x_t) < 1) for that class.
 // Refit() runs the Newton iterations of every class to convergence on all samples seen, which is
 // the exact minimiser of J, i.e. what the batch form computes on the same basis.
 //
 // Costs per sample: |B| + 1 kernel evaluations for the ALD test, t more when x_t joins the basis
-// (its kernel column against every sample seen, as in the paper), O(|B|^2) for the inverse update,
+// (its kernel column against every sample seen, as in the paper), O(|B|^2) for the ALD solve and
+// the bordered updates,
 // and O(t |B|) per Newton iteration (margins of all samples seen). Memory O(t |B|).
 #pragma once
 
