@@ -67,7 +67,7 @@ std::string InputHashes::Hash(const std::string& canon, const FileStat& st,
   const std::string entry = EntryPath(canon);
   std::string sha;
   try {  // the persistent cache: valid only for the very same identity
-    const json e = json::parse(ReadFile(entry));
+    const json e = json::parse(ReadFileUnobserved(entry));
     if (e.at("path") == canon && e.at("size") == st.size && e.at("mtime_ns") == st.mtime_ns &&
         e.at("inode") == st.inode && e.at("device") == st.device)
       sha = e.at("sha256").get<std::string>();

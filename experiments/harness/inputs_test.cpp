@@ -99,6 +99,18 @@ TEST_CASE("The hash cache: an unchanged size, mtime and inode is not rehashed; r
   CHECK(seen[0].path == canon);
   CHECK(seen[0].sha256 == Sha256Hex("bbbb"));
   CHECK(seen[6].sha256 == Sha256Hex("5"));
+  // A new process's first read of f takes its hash from the cache's memo file: that read is the
+  // cache's business, not an input of the job (it was recorded once, and then invalidated the
+  // job's record on the next run).
+  exp::InputHashes h3(d.path + "/cache");
+  exp::InputRecorder rec3(&h3, nullptr);
+  {
+    ScopedReadObserver observe(&rec3);
+    ReadFile(f);
+  }
+  const auto seen3 = rec3.Sorted();
+  REQUIRE(seen3.size() == 1);
+  CHECK(seen3[0].path == canon);
 }
 
 TEST_CASE("Input files are fingerprinted by content: changed recomputes, touched does not") {
