@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/learn/chi2.h"
+#include "core/learn/serialize.h"
 #include "core/util/error.h"
 #include "core/util/parallel.h"
 #include "core/util/rng.h"
@@ -133,6 +134,30 @@ std::vector<float> BowSvmLabeller::Predict(const ImageU8& crop) const {
 std::string BowSvmLabeller::Summary() const {
   return StrCat(dictionary_.size(), " words, ", train_.cols(), "-D pyramid (",
                 options_.pyramid.Name(), "), ", svm_.Summary());
+}
+
+std::string BowSvmLabeller::Serialize() const {
+  learn::Matrix a(1, 1);
+  a(0, 0) = a_;
+  return learn::PackParts({dictionary_.Serialize(), learn::SerializeMatrix(train_),
+                           learn::SerializeMatrix(a), svm_.Serialize()});
+}
+
+BowSvmLabeller BowSvmLabeller::Deserialize(const std::string& bytes,
+                                           const BowLabellerOptions& options) {
+  const std::vector<std::string> parts = learn::UnpackParts(bytes, "bow_svm labeller", 4);
+  BowSvmLabeller L;
+  L.options_ = options;
+  L.dictionary_ = image::Dictionary::Deserialize(parts[0]);
+  L.train_ = learn::DeserializeFeatureMatrix(parts[1]);
+  const learn::Matrix a = learn::DeserializeMatrix(parts[2]);
+  if (a.rows() != 1 || a.cols() != 1) throw Error("bow_svm labeller: malformed kernel normaliser");
+  L.a_ = a(0, 0);
+  L.svm_ = learn::OneVsAllSvm::Deserialize(parts[3]);
+  if (L.svm_.num_train() != L.train_.rows())
+    throw Error("bow_svm labeller: SVM and training histograms disagree");
+  L.sv_ = L.svm_.SupportVectors();
+  return L;
 }
 
 std::string OracleOptions::Check() const {

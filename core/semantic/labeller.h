@@ -69,6 +69,11 @@ class BowSvmLabeller {
   int num_classes() const { return svm_.num_classes(); }
   // "100 words, 400-D pyramid, 8 classes, 312 SVs (union) of 800 training samples".
   std::string Summary() const;
+  // Exact binary round trip of the trained model (dictionary, training histograms, kernel
+  // normaliser, SVMs) for the stage cache; `options` must be the training options. Deserialize
+  // throws hribench::Error on a malformed buffer.
+  std::string Serialize() const;
+  static BowSvmLabeller Deserialize(const std::string& bytes, const BowLabellerOptions& options);
 
  private:
   std::vector<float> Histogram(const ImageF& grey) const;

@@ -63,4 +63,7 @@ TEST_CASE("bow_svm labeller trained on rendered homes labels another home's crop
   // Chance is 1/8, the majority class ("other") about 0.4 of the test crops.
   CHECK(acc > 0.5);
   CHECK(L.Predict(test[0].rgb) == L.Predict(test[0].rgb));
+  const BowSvmLabeller R = BowSvmLabeller::Deserialize(L.Serialize(), bo);
+  for (size_t i = 0; i < 5; ++i) CHECK(R.Predict(test[i].rgb) == L.Predict(test[i].rgb));
+  CHECK_THROWS(BowSvmLabeller::Deserialize("junk", bo));
 }

@@ -243,6 +243,16 @@ HomeLayout ApplyVariant(const HomeLayout& base, const HomeVariant& v,
     out.push_back(c);
     return true;
   };
+  if (v.object >= 0) {
+    if (v.object >= static_cast<int>(L.objects.size()) ||
+        !IsSmallObject(L.objects[static_cast<size_t>(v.object)].cls) ||
+        !L.objects[static_cast<size_t>(v.object)].present)
+      throw Error(StrCat("HomeVariant: object ", v.object, " is not a present small object"));
+    const double p = v.move_prob + v.remove_prob;
+    change(v.object, p > 0 && rng.Uniform() * p >= v.move_prob);
+    if (changes) *changes = out;
+    return L;
+  }
   for (int id : small) {
     const double u = rng.Uniform();
     if (u < v.move_prob)

@@ -99,6 +99,9 @@ struct HomeVariant {
   double move_prob = 0.0;
   double remove_prob = 0.0;
   int min_changes = 0;
+  // >= 0: only this object changes, certainly: moved with probability
+  // move_prob / (move_prob + remove_prob), else removed (the seeded trials of active search).
+  int object = -1;
   std::string Check() const;
 };
 struct HomeChange {
@@ -133,13 +136,13 @@ struct HomeScene {
 };
 HomeScene BuildHomeScene(const HomeLayout& layout, uint64_t appearance_seed);
 
-// Surface points of the object meshes with their instance (for ground-truth voxel maps); about
-// one point per `spacing` metres squared of surface.
+// Surface points of the meshes with their instance, -1 for the shell (for ground-truth voxel
+// maps); about one point per spacing^2 square metres of surface. `shell`: include mesh 0.
 struct LabelledPoints {
   std::vector<Eigen::Vector3f> points;
   std::vector<int> instance;
 };
-LabelledPoints SampleHomeObjects(const HomeScene& scene, double spacing);
+LabelledPoints SampleHomeObjects(const HomeScene& scene, double spacing, bool shell = false);
 
 // ---------------------------------------------------------------- tour and rendering
 

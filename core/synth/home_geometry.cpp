@@ -363,11 +363,11 @@ HomeScene BuildHomeScene(const HomeLayout& layout, uint64_t appearance_seed) {
   return S;
 }
 
-LabelledPoints SampleHomeObjects(const HomeScene& scene, double spacing) {
+LabelledPoints SampleHomeObjects(const HomeScene& scene, double spacing, bool shell) {
   HRIBENCH_CHECK(spacing > 0);
   LabelledPoints out;
   const double per_area = 1.0 / (spacing * spacing);
-  for (size_t i = 1; i < scene.meshes.size(); ++i) {
+  for (size_t i = shell ? 0 : 1; i < scene.meshes.size(); ++i) {
     const Mesh& m = scene.meshes[i];
     Rng rng(DeriveSeed(static_cast<uint64_t>(i), "home_sample"));
     for (const auto& f : m.faces) {

@@ -58,6 +58,16 @@ TEST_CASE("variants move objects to other surfaces or remove them, deterministic
       CHECK(ch[i].to_surface != ch[i].from_surface);
     }
   }
+  HomeVariant one;
+  one.object = ch[0].object;
+  one.remove_prob = 1.0;
+  std::vector<HomeChange> only;
+  const HomeLayout C = ApplyVariant(L, one, &only);
+  REQUIRE(only.size() == 1);
+  CHECK(only[0].removed);
+  CHECK_FALSE(C.objects[static_cast<size_t>(one.object)].present);
+  one.object = 0;  // the counter: not a small object
+  CHECK_THROWS_WITH(ApplyVariant(L, one), Catch::Contains("small object"));
   const HomeScene S = BuildHomeScene(A, 1);
   for (const auto& c : ch)
     if (c.removed) CHECK(S.meshes[static_cast<size_t>(c.object) + 1].faces.empty());

@@ -1,0 +1,304 @@
+// "chapter4": 3D semantic maps and lifelong object localisation (thesis Chapter 4, issue 18) on
+// the SYNTHETIC home of core/synth/home.h (the thesis's recorded environment is not available).
+//
+// One job = one (segmenter, labeller). The job renders the 531-frame tour (living room, kitchen,
+// living room, dining room), segments every processed frame (sliding window, PCL region growing,
+// PCL CPC, or the detector STAND-IN for YOLO), labels every sub-image (the dense SIFT + pyramid +
+// exp-chi2 SVM trained on rendered crops of other homes, or the ORACLE upper bound), and feeds the
+// same observations to the three voxel-map update rules (Eq. 4.3, log-odds, counting) and to the
+// lifelong lists (Eqs. 4.4-4.8, passive search). It then runs seeded active-search trials
+// (static / moved / removed object) and, optionally, a second tour of a changed home (objects
+// moved or removed between visits) that updates the same map and lists. Maps, lists and searches
+// are evaluated against the ground truth; times and memory are measured. The trained labeller is
+// a cached stage shared by every job.
+#include <algorithm>
+#include <cmath>
+
+#include "core/semantic/classes.h"
+#include "core/util/error.h"
+#include "core/util/rng.h"
+#include "core/util/timer.h"
+#include "experiments/chapter4/pipeline.h"
+#include "experiments/chapter4/tables.h"
+#include "experiments/harness/experiment.h"
+
+namespace hribench::exp {
+namespace {
+
+namespace sem = hribench::semantic;
+using json = nlohmann::json;
+using ch4::Setup;
+
+Setup SetupFrom(const JobContext& c) {
+  Setup s;
+  s.home.seed = static_cast<uint64_t>(c.Int("dataset.seed"));
+  s.appearance_seed = static_cast<uint64_t>(c.Int("dataset.appearance_seed"));
+  s.tour.frames = static_cast<int>(c.Int("dataset.frames"));
+  s.tour.fps = c.Real("dataset.fps");
+  s.tour.seed = s.home.seed;
+  s.frame_step = static_cast<int>(c.Int("dataset.frame_step"));
+  s.segmenter = sem::SegmenterFromName(c.Str("params.segmenter"));
+  s.labeller = sem::LabellerFromName(c.Str("params.labeller"));
+  s.sliding.central_fraction = c.Real("params.sliding.central_fraction");
+  s.region.normal_k = static_cast<int>(c.Int("params.region.normal_k"));
+  s.region.neighbours = static_cast<int>(c.Int("params.region.neighbours"));
+  s.region.smoothness_deg = c.Real("params.region.smoothness_deg");
+  s.region.curvature = c.Real("params.region.curvature");
+  s.region.min_cluster = static_cast<int>(c.Int("params.region.min_cluster"));
+  s.cpc.voxel_resolution = c.Real("params.cpc.voxel_resolution");
+  s.cpc.seed_resolution = c.Real("params.cpc.seed_resolution");
+  s.cpc.concavity_tolerance_deg = c.Real("params.cpc.concavity_tolerance_deg");
+  s.subimage.padding = c.Real("params.subimage.padding");
+  s.subimage.min_side = static_cast<int>(c.Int("params.subimage.min_side"));
+  s.subimage.min_points = static_cast<int>(c.Int("params.subimage.min_points"));
+  s.detector.max_recall = c.Real("params.detector.max_recall");
+  s.detector.half_recall_pixels = c.Real("params.detector.half_recall_pixels");
+  s.detector.box_jitter = c.Real("params.detector.box_jitter");
+  s.detector.false_positives = c.Real("params.detector.false_positives");
+  s.detector.seed = DeriveSeed(c.seed(), "detector");
+  s.oracle.confusion = c.Real("params.oracle.confusion");
+  s.oracle.seed = DeriveSeed(c.seed(), "oracle");
+  s.map.voxel_size = c.Real("params.map.voxel_size");
+  s.map.alpha = c.Real("params.map.alpha");
+  s.map.p_meas = c.Real("params.map.p_meas");
+  s.map.num_classes = sem::kNumClasses;
+  s.lifelong.tau = c.Real("params.lifelong.tau");
+  s.lifelong.k = static_cast<int>(c.Int("params.lifelong.k"));
+  s.lifelong.same_position = c.Real("params.lifelong.same_position");
+  s.lifelong.thres = c.Real("params.lifelong.thres");
+  s.lifelong.alpha = c.Real("params.lifelong.alpha");
+  s.lifelong.top_m = static_cast<int>(c.Int("params.lifelong.top_m"));
+  s.found_radius = c.Real("params.search.found_radius");
+  s.trials = static_cast<int>(c.Int("params.search.trials"));
+  s.revisit = c.Bool("params.revisit.enabled");
+  s.revisit_variant.move_prob = c.Real("params.revisit.move_prob");
+  s.revisit_variant.remove_prob = c.Real("params.revisit.remove_prob");
+  s.revisit_variant.min_changes = static_cast<int>(c.Int("params.revisit.min_changes"));
+  s.revisit_variant.seed = DeriveSeed(c.seed(), "revisit");
+  s.seed = c.seed();
+  for (const std::string& e :
+       {s.home.Check(), s.tour.Check(), s.sliding.Check(), s.region.Check(), s.cpc.Check(),
+        s.subimage.Check(), s.detector.Check(), s.oracle.Check(), s.lifelong.Check(),
+        s.revisit_variant.Check()})
+    if (!e.empty()) throw ConfigError("params: " + e);
+  return s;
+}
+
+sem::BowLabellerOptions BowFrom(const JobContext& c) {
+  sem::BowLabellerOptions o;
+  o.dictionary.size = static_cast<int>(c.Int("params.bow.dictionary"));
+  o.dictionary.seed = static_cast<uint64_t>(c.Int("params.train.seed"));
+  o.svm.c = c.Real("params.bow.svm_c");
+  o.temperature = c.Real("params.bow.temperature");
+  o.threads = c.threads();
+  if (auto e = o.Check(); !e.empty()) throw ConfigError("params.bow: " + e);
+  return o;
+}
+
+// The labeller trained on crops of other homes (seeds params.train.homes), a cached stage.
+sem::BowSvmLabeller TrainedLabeller(JobContext& ctx, const Setup& setup) {
+  const sem::BowLabellerOptions bo = BowFrom(ctx);
+  StageSpec spec;
+  spec.name = "ch4_bow_labeller";
+  for (const auto& [key, v] : ctx.params())
+    if (key.rfind("params.bow.", 0) == 0 || key.rfind("params.train.", 0) == 0) spec.params[key] = v;
+  spec.code_version = "1";
+  const Artifact art = ctx.Stage(spec, [&]() -> std::string {
+    std::vector<ImageU8> crops;
+    std::vector<int> labels;
+    synth::ViewOptions vo;
+    vo.per_object = static_cast<int>(ctx.Int("params.train.per_object"));
+    vo.background = static_cast<int>(ctx.Int("params.train.background"));
+    for (int64_t seed : ctx.IntList("params.train.homes")) {
+      if (static_cast<uint64_t>(seed) == setup.home.seed)
+        throw ConfigError("params.train.homes: must not contain the test home's dataset.seed");
+      synth::HomeOptions ho;
+      ho.seed = static_cast<uint64_t>(seed);
+      const synth::HomeScene S =
+          synth::BuildHomeScene(synth::MakeHomeLayout(ho), DeriveSeed(static_cast<uint64_t>(seed), "look"));
+      const synth::HomeRenderer R(S);
+      vo.seed = static_cast<uint64_t>(seed);
+      for (auto& v : synth::RenderObjectViews(R, vo, setup.tour.kinect, setup.tour.exposure_gain,
+                                              ctx.threads())) {
+        crops.push_back(std::move(v.rgb));
+        labels.push_back(v.cls);
+      }
+    }
+    const auto L = sem::BowSvmLabeller::Train(crops, labels, sem::kNumClasses, bo);
+    ctx.Log(StrCat("labeller trained on ", crops.size(), " crops: ", L.Summary()));
+    return L.Serialize();
+  });
+  return sem::BowSvmLabeller::Deserialize(art.data, bo);
+}
+
+json QualityJson(const ch4::MapQuality& q, const char* rule, const char* phase) {
+  return {{"rule", rule},          {"phase", phase},        {"tp", q.tp},
+          {"fp", q.fp},            {"fn", q.fn},            {"gt", q.gt},
+          {"predicted", q.predicted}, {"false_object_voxels", q.false_object_voxels},
+          {"observed", q.observed}, {"confusion", q.confusion}};
+}
+
+json ListJson(const sem::LifelongLocaliser& loc, const synth::HomeScene& scene,
+              const std::vector<int>& last_visit, double radius, const char* phase) {
+  json out = json::array();
+  for (int cls : loc.objects()) {
+    const ch4::LocalisationQuality q =
+        ch4::EvaluateLocalisation(loc.List(cls), cls, scene, last_visit, radius);
+    json pos = json::array();
+    for (const auto& e : loc.List(cls).entries())
+      pos.push_back({e.position.x(), e.position.y(), e.position.z(), e.probability});
+    out.push_back({{"phase", phase},
+                   {"cls", cls},
+                   {"entries", q.entries},
+                   {"instances", q.instances},
+                   {"top1_error", q.top1_error},
+                   {"mean_rank", q.mean_rank},
+                   {"not_in_list", q.not_in_list},
+                   {"later_higher", q.later_higher},
+                   {"later_lower", q.later_lower},
+                   {"positions", pos}});
+  }
+  return out;
+}
+
+class Chapter4 : public Experiment {
+ public:
+  std::string name() const override { return "chapter4"; }
+  std::string description() const override {
+    return "3D semantic maps (Eq. 4.3 vs log-odds and counting), segmentation times (Table 4.2) "
+           "and lifelong object localisation (Eqs. 4.4-4.8) on a SYNTHETIC home";
+  }
+  std::vector<ParamSpec> params() const override { return ch4::ParamSpecs(); }
+  json RunJob(JobContext& ctx) const override;
+  AggregateOutput Aggregate(const std::vector<JobOutcome>& jobs) const override {
+    return ch4::Aggregate(jobs);
+  }
+};
+
+json Chapter4::RunJob(JobContext& ctx) const {
+  const Setup setup = SetupFrom(ctx);
+  const synth::HomeLayout layout = synth::MakeHomeLayout(setup.home);
+  const synth::HomeScene scene = synth::BuildHomeScene(layout, setup.appearance_seed);
+  sem::VoxelMapOptions mo = setup.map;
+  mo.min_corner = Eigen::Vector3d(-0.2, -0.2, 0.0);
+  mo.max_corner = Eigen::Vector3d(layout.room_rects.back()[2] + 0.2, layout.room_rects[0][3] + 0.2,
+                                  layout.ceiling);
+  std::vector<sem::SemanticVoxelMap> maps;
+  for (int r = 0; r < ch4::kRules; ++r) {
+    mo.rule = static_cast<sem::UpdateRule>(r);
+    maps.emplace_back(mo);
+  }
+  std::vector<int> tracked;
+  for (auto c : sem::LifelongClasses()) tracked.push_back(static_cast<int>(c));
+  sem::LifelongLocaliser loc(setup.lifelong, tracked);
+  std::unique_ptr<sem::BowSvmLabeller> bow;
+  if (setup.labeller == sem::LabellerKind::kBowSvm)
+    bow = std::make_unique<sem::BowSvmLabeller>(TrainedLabeller(ctx, setup));
+  std::vector<int> last_visit(3, -1);
+  for (size_t v = 0; v < setup.tour.room_order.size(); ++v)
+    last_visit[static_cast<size_t>(setup.tour.room_order[v])] = static_cast<int>(v);
+
+  double update_s[ch4::kRules] = {0, 0, 0}, lifelong_s = 0;
+  int64_t observations = 0, validations = 0;
+  json topdown = json::array();
+  const auto sink = [&](const std::vector<ch4::Observation>& obs) {
+    for (const auto& o : obs) {
+      for (int r = 0; r < ch4::kRules; ++r) {
+        Timer t;
+        maps[static_cast<size_t>(r)].Integrate(o.bins, o.probs);
+        update_s[r] += t.Seconds();
+      }
+      Timer t;
+      validations += loc.ObserveSegment(o.probs, o.centroid, o.time);
+      lifelong_s += t.Seconds();
+      ++observations;
+    }
+  };
+  ch4::TourStats tour1;
+  ctx.Log(StrCat("tour 1: ", setup.tour.frames, " frames (step ", setup.frame_step, "), segmenter ",
+                 sem::SegmenterName(setup.segmenter), ", labeller ", sem::LabellerName(setup.labeller)));
+  ch4::RunTour(scene, setup, bow.get(), maps[0], 0.0, DeriveSeed(setup.seed, "tour1"),
+               ctx.threads(), &tour1, sink);
+  ctx.Log(StrCat("tour 1 done: ", tour1.subimages, " sub-images, ", validations, " validations"));
+  json maps_json = json::array(), lists_json = json::array();
+  {
+    const std::vector<int8_t> truth = ch4::TruthBins(scene, maps[0]);
+    for (int r = 0; r < ch4::kRules; ++r)
+      maps_json.push_back(QualityJson(ch4::EvaluateMap(maps[static_cast<size_t>(r)], truth),
+                                      sem::UpdateRuleName(static_cast<sem::UpdateRule>(r)), "tour"));
+    // Top-down class map of the thesis's rule (Fig. 4.8): highest labelled object bin per column.
+    const sem::SemanticVoxelMap& m = maps[0];
+    for (int y = 0; y < m.ny(); ++y)
+      for (int x = 0; x < m.nx(); ++x)
+        for (int z = m.nz() - 1; z >= 0; --z) {
+          const int64_t b = (static_cast<int64_t>(z) * m.ny() + y) * m.nx() + x;
+          const int l = m.Label(b);
+          if (l < 0 || l == static_cast<int>(sem::SemanticClass::kOther)) continue;
+          const Eigen::Vector3f c = m.BinCentre(b);
+          topdown.push_back({c.x(), c.y(), l});
+          break;
+        }
+  }
+  for (auto& j : ListJson(loc, scene, last_visit, setup.found_radius, "tour")) lists_json.push_back(j);
+  json trials = json::array();
+  for (const auto& t : ch4::RunSearchTrials(loc, layout, setup))
+    trials.push_back({t.kind, t.cls, t.found, t.places_visited, t.list_size});
+  const size_t map_bytes = maps[0].MemoryBytes(), list_bytes = loc.MemoryBytes();
+  json changes = json::array();
+  ch4::TourStats tour2;
+  if (setup.revisit) {
+    std::vector<synth::HomeChange> ch;
+    const synth::HomeLayout changed = synth::ApplyVariant(layout, setup.revisit_variant, &ch);
+    for (const auto& c : ch) changes.push_back({c.object, c.removed});
+    const synth::HomeScene scene2 = synth::BuildHomeScene(changed, setup.appearance_seed);
+    const double offset = setup.tour.frames / setup.tour.fps + 60.0;
+    ch4::RunTour(scene2, setup, bow.get(), maps[0], offset, DeriveSeed(setup.seed, "tour2"),
+                 ctx.threads(), &tour2, sink);
+    const std::vector<int8_t> truth = ch4::TruthBins(scene2, maps[0]);
+    for (int r = 0; r < ch4::kRules; ++r)
+      maps_json.push_back(QualityJson(ch4::EvaluateMap(maps[static_cast<size_t>(r)], truth),
+                                      sem::UpdateRuleName(static_cast<sem::UpdateRule>(r)), "revisit"));
+    for (auto& j : ListJson(loc, scene2, last_visit, setup.found_radius, "revisit"))
+      lists_json.push_back(j);
+  }
+  json truth_objects = json::array();
+  for (const auto& t : scene.truth)
+    truth_objects.push_back({static_cast<int>(t.cls), t.centroid.x(), t.centroid.y(), t.centroid.z()});
+  const double n1 = std::max(1, tour1.frames);
+  const double nobs = static_cast<double>(std::max<int64_t>(1, observations));
+  const int n_frames_all = tour1.frames + tour2.frames;
+  json timing = {{"render_s", tour1.render_s / n1},
+                 {"segment_s", tour1.segment_s / n1},
+                 {"predict_s", tour1.predict_s / n1},
+                 {"predict_per_subimage_ms", tour1.subimages ? 1e3 * tour1.predict_s / tour1.subimages : 0.0},
+                 {"lifelong_ms_per_frame", 1e3 * lifelong_s / std::max(1, n_frames_all)},
+                 {"lifelong_us_per_obs", 1e6 * lifelong_s / nobs}};
+  for (int r = 0; r < ch4::kRules; ++r)
+    timing[StrCat("map_ms_per_frame_", sem::UpdateRuleName(static_cast<sem::UpdateRule>(r)))] =
+        1e3 * update_s[r] / std::max(1, n_frames_all);
+  return {{"segmenter", sem::SegmenterName(setup.segmenter)},
+          {"labeller", sem::LabellerName(setup.labeller)},
+          {"frames", tour1.frames},
+          {"subimages", tour1.subimages},
+          {"subimages_per_frame", static_cast<double>(tour1.subimages) / n1},
+          {"revisit_frames", tour2.frames},
+          {"observations", observations},
+          {"validations", validations},
+          {"changes", changes},
+          {"maps", maps_json},
+          {"lists", lists_json},
+          {"trials", trials},
+          {"memory",
+           {{"bins", maps[0].num_bins()},
+            {"map_bytes", map_bytes},
+            {"map_bytes_1000_labels", maps[0].num_bins() * (1000 * sizeof(float) + sizeof(uint32_t))},
+            {"lifelong_bytes", list_bytes}}},
+          {"topdown", topdown},
+          {"truth_objects", truth_objects},
+          {"timing", timing}};
+}
+
+HRIBENCH_REGISTER_EXPERIMENT(Chapter4);
+
+}  // namespace
+}  // namespace hribench::exp
