@@ -121,9 +121,9 @@ std::vector<std::vector<int>> CpcClusters(const PointCloud& cloud, const CpcOpti
   std::multimap<uint32_t, uint32_t> adjacency;
   super.getSupervoxelAdjacency(adjacency);
   pcl::PointCloud<pcl::PointXYZL>::Ptr labelled = super.getLabeledCloud();
-  // CPC reports its cut levels through print_info; the core never prints (STYLE 10).
-  if (pcl::console::getVerbosityLevel() > pcl::console::L_WARN)
-    pcl::console::setVerbosityLevel(pcl::console::L_WARN);
+  // CPC reports its cut levels through print_info and degenerate RANSAC samples of tiny segments
+  // through print_error (the segment is then simply not cut); the core never prints (STYLE 10).
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   pcl::CPCSegmentation<pcl::PointXYZRGBA> cpc;
   cpc.setConcavityToleranceThreshold(static_cast<float>(o.concavity_tolerance_deg));
   cpc.setSanityCheck(false);

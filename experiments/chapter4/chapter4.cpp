@@ -37,6 +37,14 @@ Setup SetupFrom(const JobContext& c) {
   s.tour.fps = c.Real("dataset.fps");
   s.tour.seed = s.home.seed;
   s.frame_step = static_cast<int>(c.Int("dataset.frame_step"));
+  const double scale = c.Real("dataset.image_scale");
+  synth::PinholeCamera& cam = s.tour.kinect.camera;
+  cam.width = static_cast<int>(std::lround(cam.width * scale));
+  cam.height = static_cast<int>(std::lround(cam.height * scale));
+  cam.fx *= scale;
+  cam.fy *= scale;
+  cam.cx = (cam.width - 1) / 2.0;
+  cam.cy = (cam.height - 1) / 2.0;
   s.segmenter = sem::SegmenterFromName(c.Str("params.segmenter"));
   s.labeller = sem::LabellerFromName(c.Str("params.labeller"));
   s.sliding.central_fraction = c.Real("params.sliding.central_fraction");

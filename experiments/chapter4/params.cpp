@@ -37,6 +37,8 @@ std::vector<ParamSpec> ParamSpecs() {
       "frames of the tour (thesis 4.2.1: 531)");
   add("dataset.fps", ParamType::kReal, Value(3.0), 0.1, 100.0,
       "frame rate of the timestamps (s); the thesis's rate is not given");
+  add("dataset.image_scale", ParamType::kReal, Value(1.0), 0.25, 1.0,
+      "Kinect image size and focal length scale (1: 640x480; 0.5: 320x240, the small profile)");
   add("dataset.frame_step", ParamType::kInt, Value(1), 1, 1000,
       "every n-th frame of the tour is processed (1 = all, as the thesis)");
   add("params.segmenter", ParamType::kEnum, Value("sliding_window"), {}, {},

@@ -211,7 +211,7 @@ void LocalisationTables(const std::vector<Job>& jobs, AggregateOutput* out) {
       l.AddRow({Cell(j.seg), Cell(j.lab), Cell(e.at("phase").get<std::string>()),
                 Cell(sem::ClassName(e.at("cls").get<int>())), Cell(e.at("instances").get<int64_t>()),
                 Cell(e.at("entries").get<int64_t>()), err < 0 ? Cell::Empty() : Cell(err),
-                Cell(Num(e, "mean_rank")), Cell(e.at("not_in_list").get<int64_t>()),
+                Num(e, "mean_rank") > 0 ? Cell(Num(e, "mean_rank")) : Cell::Empty(), Cell(e.at("not_in_list").get<int64_t>()),
                 Cell(e.at("later_higher").get<int64_t>()), Cell(e.at("later_lower").get<int64_t>())});
     }
     for (int k = 0; k < 3; ++k) {
