@@ -197,6 +197,10 @@ class HomeRenderer {
 // segmenters' sub-images.
 struct ViewOptions {
   int per_object = 6;
+  // Balanced classes: a class with n instances gets ceil(per_object * 4 / n) views per instance
+  // (4 = the most instances of a class, the chairs), so the couch, table and espresso maker are
+  // not outnumbered by the chairs and the 'other' furniture; 'other' pieces count as one class.
+  bool balance = true;
   int background = 20;
   double padding = 0.15;
   int min_pixels = 150;  // views whose mask is smaller are skipped

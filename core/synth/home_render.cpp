@@ -213,11 +213,15 @@ std::vector<LabelledView> RenderObjectViews(const HomeRenderer& renderer, const 
   };
   std::vector<Job> jobs;
   Rng rng(DeriveSeed(opt.seed, "home_views"));
+  std::vector<int> instances(kHomeClasses, 0);
+  for (const HomeObjectTruth& t : S.truth) instances[static_cast<size_t>(t.cls)] += t.present;
   for (const HomeObjectTruth& t : S.truth) {
     if (!t.present) continue;
+    const int n = instances[static_cast<size_t>(t.cls)];
+    const int views = opt.balance ? (opt.per_object * 4 + n - 1) / n : opt.per_object;
     const bool small = IsSmallObject(t.cls);
     const Eigen::Vector4d& R = L.room_rects[static_cast<size_t>(t.room)];
-    for (int k = 0, tries = 0; k < opt.per_object && tries < 50 * opt.per_object; ++tries) {
+    for (int k = 0, tries = 0; k < views && tries < 50 * views; ++tries) {
       const double dist = small ? rng.Uniform(0.7, 2.2) : rng.Uniform(1.6, 3.2);
       const double az = rng.Uniform(-kPi, kPi);
       const Eigen::Vector3d c = t.centroid.cast<double>();

@@ -110,7 +110,7 @@ sem::BowSvmLabeller TrainedLabeller(JobContext& ctx, const Setup& setup) {
   spec.name = "ch4_bow_labeller";
   for (const auto& [key, v] : ctx.params())
     if (key.rfind("params.bow.", 0) == 0 || key.rfind("params.train.", 0) == 0) spec.params[key] = v;
-  spec.code_version = "1";
+  spec.code_version = "2";  // 2: balanced training views
   const Artifact art = ctx.Stage(spec, [&]() -> std::string {
     std::vector<ImageU8> crops;
     std::vector<int> labels;
