@@ -14,7 +14,7 @@ HRIBENCH := $(BUILD)/hribench
 SUFFIX := $(if $(filter default,$(PROFILE)),,-$(PROFILE))
 
 .PHONY: compare-real-scans all setup build test reproduce reproduce-chapter3 reproduce-chapter5 \
-        reproduce-chapter6 reproduce-chapter7 reproduce-chapter8 check bench golden \
+        reproduce-chapter4 reproduce-chapter6 reproduce-chapter7 reproduce-chapter8 check bench golden \
         data-chapter3 data-chapter5 data-chapter6 data-chapter7 fuzz clean format
 
 all: build
@@ -102,8 +102,12 @@ reproduce-chapter8: data-chapter5
 reproduce-chapter7: data-chapter7
 	$(call run_chapter,chapter7)
 
-reproduce: reproduce-chapter3 reproduce-chapter5 reproduce-chapter6 reproduce-chapter7 \
-           reproduce-chapter8
+# Chapter 4 renders its SYNTHETIC home on the fly (core/synth/home.h): no data step.
+reproduce-chapter4: build
+	$(call run_chapter,chapter4)
+
+reproduce: reproduce-chapter3 reproduce-chapter4 reproduce-chapter5 reproduce-chapter6 \
+           reproduce-chapter7 reproduce-chapter8
 
 # check: every golden folder results/golden/<config>/ is compared with a fresh small-profile run.
 check:

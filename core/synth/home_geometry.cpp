@@ -2,6 +2,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "core/synth/home.h"
 #include "core/util/error.h"
@@ -156,6 +157,43 @@ void EmitTable(Geo& g, const Eigen::Affine3f& T, float w, float d, float h, int 
             V3(0.025f, 0.025f, 0.5f * (h - 0.04f)), top);
 }
 
+// Counters, shelves, stands, sideboards: a carcass with doors or books; the top is a surface.
+void EmitCarcass(const HomeObject& o, Geo& g, Palette& P, Rng& rng, const Eigen::Affine3f& T,
+                 float w, float d, float h, const std::function<int()>& wood) {
+  const int body = o.name == "counter" ? P.Flat(Jitter(rng, C(0.8, 0.8, 0.78), 0.1)) : wood();
+  const int top = o.name == "counter"
+                      ? P.Pat(C(0.3, 0.3, 0.32), C(0.5, 0.5, 0.5), Pattern::kCarpet, 0.2f)
+                      : body;
+  g.Box(T, V3(0, 0, 0.5f * (h - 0.03f)), V3(0.5f * w, 0.5f * d, 0.5f * (h - 0.03f)), body);
+  g.Box(T, V3(0, 0, h - 0.015f), V3(0.5f * w + 0.01f, 0.5f * d + 0.01f, 0.015f), top);
+  const bool shelf = o.name.find("shelf") != std::string::npos;
+  if (shelf) {  // book backs on the open front
+    const int books = P.Pat(Jitter(rng, C(0.6, 0.2, 0.15), 0.4),
+                            Jitter(rng, C(0.15, 0.3, 0.5), 0.4), Pattern::kStripes, 0.04f);
+    for (int s = 0; s < 2; ++s)
+      g.Box(T, V3(0, 0.5f * d + 0.005f, h * (0.25f + 0.45f * s)), V3(0.45f * w, 0.004f, 0.15f * h),
+            books);
+  } else {
+    const int handle = P.Flat(C(0.6, 0.6, 0.6), 0.6f);
+    const int doors = std::max(1, static_cast<int>(w / 0.5f));
+    for (int k = 0; k < doors; ++k) {
+      const float x = -0.5f * w + (k + 0.5f) * w / doors;
+      g.Box(T, V3(x, 0.5f * d + 0.004f, 0.5f * h), V3(0.5f * w / doors - 0.01f, 0.003f, 0.45f * h),
+            body);
+      g.Box(T, V3(x + 0.3f * w / doors, 0.5f * d + 0.012f, 0.75f * h), V3(0.01f, 0.008f, 0.05f),
+            handle);
+    }
+    if (o.name == "tv_stand") {
+      Material tv;
+      tv.albedo = C(0.04, 0.04, 0.05);
+      tv.specular = 0.5f;
+      const int tvm = P.Add(tv);
+      g.Box(T, V3(-0.35f * w, 0, h + 0.35f), V3(0.3f * w, 0.03f, 0.3f), tvm);
+      g.Box(T, V3(-0.35f * w, 0, h + 0.025f), V3(0.08f, 0.08f, 0.025f), tvm);
+    }
+  }
+}
+
 void EmitObject(const HomeObject& o, Geo& g, Palette& P) {
   Rng rng(o.style);
   const Eigen::Affine3f T =
@@ -164,7 +202,7 @@ void EmitObject(const HomeObject& o, Geo& g, Palette& P) {
       Eigen::AngleAxisf(static_cast<float>(o.yaw), V3::UnitZ());
   const float w = static_cast<float>(o.size.x()), d = static_cast<float>(o.size.y()),
               h = static_cast<float>(o.size.z());
-  auto wood = [&]() {
+  const std::function<int()> wood = [&]() {
     return P.Pat(Jitter(rng, C(0.5, 0.33, 0.2), 0.3), C(0.32, 0.2, 0.12), Pattern::kPlanks, 0.12f);
   };
   switch (o.cls) {
@@ -275,39 +313,7 @@ void EmitObject(const HomeObject& o, Geo& g, Palette& P) {
               P.Flat(C(0.3, 0.3, 0.3)));
         break;
       }
-      // Counters, shelves, stands, sideboards: a carcass with doors/books, the top is a surface.
-      const int body = o.name == "counter" ? P.Flat(Jitter(rng, C(0.8, 0.8, 0.78), 0.1)) : wood();
-      const int top = o.name == "counter"
-                          ? P.Pat(C(0.3, 0.3, 0.32), C(0.5, 0.5, 0.5), Pattern::kCarpet, 0.2f)
-                          : body;
-      g.Box(T, V3(0, 0, 0.5f * (h - 0.03f)), V3(0.5f * w, 0.5f * d, 0.5f * (h - 0.03f)), body);
-      g.Box(T, V3(0, 0, h - 0.015f), V3(0.5f * w + 0.01f, 0.5f * d + 0.01f, 0.015f), top);
-      const bool shelf = o.name.find("shelf") != std::string::npos;
-      if (shelf) {  // book backs on the open front
-        const int books = P.Pat(Jitter(rng, C(0.6, 0.2, 0.15), 0.4),
-                                Jitter(rng, C(0.15, 0.3, 0.5), 0.4), Pattern::kStripes, 0.04f);
-        for (int s = 0; s < 2; ++s)
-          g.Box(T, V3(0, 0.5f * d + 0.005f, h * (0.25f + 0.45f * s)),
-                V3(0.45f * w, 0.004f, 0.15f * h), books);
-      } else {
-        const int handle = P.Flat(C(0.6, 0.6, 0.6), 0.6f);
-        const int doors = std::max(1, static_cast<int>(w / 0.5f));
-        for (int k = 0; k < doors; ++k) {
-          const float x = -0.5f * w + (k + 0.5f) * w / doors;
-          g.Box(T, V3(x, 0.5f * d + 0.004f, 0.5f * h),
-                V3(0.5f * w / doors - 0.01f, 0.003f, 0.45f * h), body);
-          g.Box(T, V3(x + 0.3f * w / doors, 0.5f * d + 0.012f, 0.75f * h), V3(0.01f, 0.008f, 0.05f),
-                handle);
-        }
-        if (o.name == "tv_stand") {
-          Material tv;
-          tv.albedo = C(0.04, 0.04, 0.05);
-          tv.specular = 0.5f;
-          const int tvm = P.Add(tv);
-          g.Box(T, V3(-0.35f * w, 0, h + 0.35f), V3(0.3f * w, 0.03f, 0.3f), tvm);
-          g.Box(T, V3(-0.35f * w, 0, h + 0.025f), V3(0.08f, 0.08f, 0.025f), tvm);
-        }
-      }
+      EmitCarcass(o, g, P, rng, T, w, d, h, wood);
       break;
     }
   }

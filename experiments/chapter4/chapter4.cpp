@@ -84,10 +84,9 @@ Setup SetupFrom(const JobContext& c) {
   s.revisit_variant.min_changes = static_cast<int>(c.Int("params.revisit.min_changes"));
   s.revisit_variant.seed = DeriveSeed(c.seed(), "revisit");
   s.seed = c.seed();
-  for (const std::string& e :
-       {s.home.Check(), s.tour.Check(), s.sliding.Check(), s.region.Check(), s.cpc.Check(),
-        s.subimage.Check(), s.detector.Check(), s.oracle.Check(), s.lifelong.Check(),
-        s.revisit_variant.Check()})
+  for (const std::string& e : {s.home.Check(), s.tour.Check(), s.sliding.Check(), s.region.Check(),
+                               s.cpc.Check(), s.subimage.Check(), s.detector.Check(),
+                               s.oracle.Check(), s.lifelong.Check(), s.revisit_variant.Check()})
     if (!e.empty()) throw ConfigError("params: " + e);
   return s;
 }
@@ -109,7 +108,8 @@ sem::BowSvmLabeller TrainedLabeller(JobContext& ctx, const Setup& setup) {
   StageSpec spec;
   spec.name = "ch4_bow_labeller";
   for (const auto& [key, v] : ctx.params())
-    if (key.rfind("params.bow.", 0) == 0 || key.rfind("params.train.", 0) == 0) spec.params[key] = v;
+    if (key.rfind("params.bow.", 0) == 0 || key.rfind("params.train.", 0) == 0)
+      spec.params[key] = v;
   spec.code_version = "2";  // 2: balanced training views
   const Artifact art = ctx.Stage(spec, [&]() -> std::string {
     std::vector<ImageU8> crops;
@@ -122,8 +122,8 @@ sem::BowSvmLabeller TrainedLabeller(JobContext& ctx, const Setup& setup) {
         throw ConfigError("params.train.homes: must not contain the test home's dataset.seed");
       synth::HomeOptions ho;
       ho.seed = static_cast<uint64_t>(seed);
-      const synth::HomeScene S =
-          synth::BuildHomeScene(synth::MakeHomeLayout(ho), DeriveSeed(static_cast<uint64_t>(seed), "look"));
+      const synth::HomeScene S = synth::BuildHomeScene(
+          synth::MakeHomeLayout(ho), DeriveSeed(static_cast<uint64_t>(seed), "look"));
       const synth::HomeRenderer R(S);
       vo.seed = static_cast<uint64_t>(seed);
       for (auto& v : synth::RenderObjectViews(R, vo, setup.tour.kinect, setup.tour.exposure_gain,
@@ -140,10 +140,16 @@ sem::BowSvmLabeller TrainedLabeller(JobContext& ctx, const Setup& setup) {
 }
 
 json QualityJson(const ch4::MapQuality& q, const char* rule, const char* phase) {
-  return {{"rule", rule},          {"phase", phase},        {"tp", q.tp},
-          {"fp", q.fp},            {"fn", q.fn},            {"gt", q.gt},
-          {"predicted", q.predicted}, {"false_object_voxels", q.false_object_voxels},
-          {"observed", q.observed}, {"confusion", q.confusion}};
+  return {{"rule", rule},
+          {"phase", phase},
+          {"tp", q.tp},
+          {"fp", q.fp},
+          {"fn", q.fn},
+          {"gt", q.gt},
+          {"predicted", q.predicted},
+          {"false_object_voxels", q.false_object_voxels},
+          {"observed", q.observed},
+          {"confusion", q.confusion}};
 }
 
 json ListJson(const sem::LifelongLocaliser& loc, const synth::HomeScene& scene,
@@ -224,7 +230,8 @@ json Chapter4::RunJob(JobContext& ctx) const {
   };
   ch4::TourStats tour1;
   ctx.Log(StrCat("tour 1: ", setup.tour.frames, " frames (step ", setup.frame_step, "), segmenter ",
-                 sem::SegmenterName(setup.segmenter), ", labeller ", sem::LabellerName(setup.labeller)));
+                 sem::SegmenterName(setup.segmenter), ", labeller ",
+                 sem::LabellerName(setup.labeller)));
   ch4::RunTour(scene, setup, bow.get(), maps[0], 0.0, DeriveSeed(setup.seed, "tour1"),
                ctx.threads(), &tour1, sink);
   ctx.Log(StrCat("tour 1 done: ", tour1.subimages, " sub-images, ", validations, " validations"));
@@ -233,7 +240,8 @@ json Chapter4::RunJob(JobContext& ctx) const {
     const std::vector<int8_t> truth = ch4::TruthBins(scene, maps[0]);
     for (int r = 0; r < ch4::kRules; ++r)
       maps_json.push_back(QualityJson(ch4::EvaluateMap(maps[static_cast<size_t>(r)], truth),
-                                      sem::UpdateRuleName(static_cast<sem::UpdateRule>(r)), "tour"));
+                                      sem::UpdateRuleName(static_cast<sem::UpdateRule>(r)),
+                                      "tour"));
     // Top-down class map of the thesis's rule (Fig. 4.8): highest labelled object bin per column.
     const sem::SemanticVoxelMap& m = maps[0];
     for (int y = 0; y < m.ny(); ++y)
@@ -247,7 +255,8 @@ json Chapter4::RunJob(JobContext& ctx) const {
           break;
         }
   }
-  for (auto& j : ListJson(loc, scene, last_visit, setup.found_radius, "tour")) lists_json.push_back(j);
+  for (auto& j : ListJson(loc, scene, last_visit, setup.found_radius, "tour"))
+    lists_json.push_back(j);
   json trials = json::array();
   for (const auto& t : ch4::RunSearchTrials(loc, layout, setup))
     trials.push_back({t.kind, t.cls, t.found, t.places_visited, t.list_size});
@@ -265,45 +274,49 @@ json Chapter4::RunJob(JobContext& ctx) const {
     const std::vector<int8_t> truth = ch4::TruthBins(scene2, maps[0]);
     for (int r = 0; r < ch4::kRules; ++r)
       maps_json.push_back(QualityJson(ch4::EvaluateMap(maps[static_cast<size_t>(r)], truth),
-                                      sem::UpdateRuleName(static_cast<sem::UpdateRule>(r)), "revisit"));
+                                      sem::UpdateRuleName(static_cast<sem::UpdateRule>(r)),
+                                      "revisit"));
     for (auto& j : ListJson(loc, scene2, last_visit, setup.found_radius, "revisit"))
       lists_json.push_back(j);
   }
   json truth_objects = json::array();
   for (const auto& t : scene.truth)
-    truth_objects.push_back({static_cast<int>(t.cls), t.centroid.x(), t.centroid.y(), t.centroid.z()});
+    truth_objects.push_back(
+        {static_cast<int>(t.cls), t.centroid.x(), t.centroid.y(), t.centroid.z()});
   const double n1 = std::max(1, tour1.frames);
   const double nobs = static_cast<double>(std::max<int64_t>(1, observations));
   const int n_frames_all = tour1.frames + tour2.frames;
-  json timing = {{"render_s", tour1.render_s / n1},
-                 {"segment_s", tour1.segment_s / n1},
-                 {"predict_s", tour1.predict_s / n1},
-                 {"predict_per_subimage_ms", tour1.subimages ? 1e3 * tour1.predict_s / tour1.subimages : 0.0},
-                 {"lifelong_ms_per_frame", 1e3 * lifelong_s / std::max(1, n_frames_all)},
-                 {"lifelong_us_per_obs", 1e6 * lifelong_s / nobs}};
+  json timing = {
+      {"render_s", tour1.render_s / n1},
+      {"segment_s", tour1.segment_s / n1},
+      {"predict_s", tour1.predict_s / n1},
+      {"predict_per_subimage_ms", tour1.subimages ? 1e3 * tour1.predict_s / tour1.subimages : 0.0},
+      {"lifelong_ms_per_frame", 1e3 * lifelong_s / std::max(1, n_frames_all)},
+      {"lifelong_us_per_obs", 1e6 * lifelong_s / nobs}};
   for (int r = 0; r < ch4::kRules; ++r)
     timing[StrCat("map_ms_per_frame_", sem::UpdateRuleName(static_cast<sem::UpdateRule>(r)))] =
         1e3 * update_s[r] / std::max(1, n_frames_all);
-  return {{"segmenter", sem::SegmenterName(setup.segmenter)},
-          {"labeller", sem::LabellerName(setup.labeller)},
-          {"frames", tour1.frames},
-          {"subimages", tour1.subimages},
-          {"subimages_per_frame", static_cast<double>(tour1.subimages) / n1},
-          {"revisit_frames", tour2.frames},
-          {"observations", observations},
-          {"validations", validations},
-          {"changes", changes},
-          {"maps", maps_json},
-          {"lists", lists_json},
-          {"trials", trials},
-          {"memory",
-           {{"bins", maps[0].num_bins()},
-            {"map_bytes", map_bytes},
-            {"map_bytes_1000_labels", maps[0].num_bins() * (1000 * sizeof(float) + sizeof(uint32_t))},
-            {"lifelong_bytes", list_bytes}}},
-          {"topdown", topdown},
-          {"truth_objects", truth_objects},
-          {"timing", timing}};
+  return {
+      {"segmenter", sem::SegmenterName(setup.segmenter)},
+      {"labeller", sem::LabellerName(setup.labeller)},
+      {"frames", tour1.frames},
+      {"subimages", tour1.subimages},
+      {"subimages_per_frame", static_cast<double>(tour1.subimages) / n1},
+      {"revisit_frames", tour2.frames},
+      {"observations", observations},
+      {"validations", validations},
+      {"changes", changes},
+      {"maps", maps_json},
+      {"lists", lists_json},
+      {"trials", trials},
+      {"memory",
+       {{"bins", maps[0].num_bins()},
+        {"map_bytes", map_bytes},
+        {"map_bytes_1000_labels", maps[0].num_bins() * (1000 * sizeof(float) + sizeof(uint32_t))},
+        {"lifelong_bytes", list_bytes}}},
+      {"topdown", topdown},
+      {"truth_objects", truth_objects},
+      {"timing", timing}};
 }
 
 HRIBENCH_REGISTER_EXPERIMENT(Chapter4);

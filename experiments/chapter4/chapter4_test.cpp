@@ -43,9 +43,9 @@ TEST_CASE("chapter4 end to end on a tiny synthetic tour") {
   r = testing::RunHribench("run " + cfg + common + " --jobs 2 --quiet --cache " + tmp.path +
                            "/c2 --out " + tmp.path + "/run2");
   REQUIRE(r.code == 0);
-  for (const char* t : {"table_4_2_subimages", "table_4_map_quality", "table_4_map_summary",
-                        "table_4_confusion", "table_4_localisation", "table_4_active_search",
-                        "table_4_memory"}) {
+  for (const char* t :
+       {"table_4_2_subimages", "table_4_map_quality", "table_4_map_summary", "table_4_confusion",
+        "table_4_localisation", "table_4_active_search", "table_4_memory"}) {
     INFO(t);
     CHECK(ReadFile(tmp.path + "/run1/tables/" + t + ".csv") ==
           ReadFile(tmp.path + "/run2/tables/" + t + ".csv"));

@@ -55,16 +55,19 @@ void Findings(const std::vector<Job>& jobs, AggregateOutput* out) {
       const json& m = *MapOf(*j, "thesis", "tour");
       const double small = Recall(m, {mug, bottle}), large = Recall(m, {table, couch});
       detail += StrCat(" ", j->seg, " ", FormatReal(small, 3), "/", FormatReal(large, 3), ";");
-      if (Is3d(j->seg)) s3 += small, l3 += large, ++n3;
-      else s2 += small, l2 += large, ++n2;
+      if (Is3d(j->seg))
+        s3 += small, l3 += large, ++n3;
+      else
+        s2 += small, l2 += large, ++n2;
     }
     if (n3 && n2) {
       out->findings.push_back(StrCat(
           "\"3D methods detect smaller objects (coffee mugs), 2D methods larger ones (table, "
-          "couch)\"", tag, ": voxel recall small (mug+bottle) / large (table+couch):", detail,
-          " mean 3D ", FormatReal(s3 / n3, 3), "/", FormatReal(l3 / n3, 3), " vs 2D ",
-          FormatReal(s2 / n2, 3), "/", FormatReal(l2 / n2, 3), ". Small objects: ",
-          Held(s3 / n3 > s2 / n2), "; larger objects: ", Held(l2 / n2 > l3 / n3), "."));
+          "couch)\"",
+          tag, ": voxel recall small (mug+bottle) / large (table+couch):", detail, " mean 3D ",
+          FormatReal(s3 / n3, 3), "/", FormatReal(l3 / n3, 3), " vs 2D ", FormatReal(s2 / n2, 3),
+          "/", FormatReal(l2 / n2, 3), ". Small objects: ", Held(s3 / n3 > s2 / n2),
+          "; larger objects: ", Held(l2 / n2 > l3 / n3), "."));
     }
     // 2. The detector gives the fewest false voxels.
     const Job* det = nullptr;
@@ -73,14 +76,17 @@ void Findings(const std::vector<Job>& jobs, AggregateOutput* out) {
     for (const Job* j : js) {
       const int64_t f = MapOf(*j, "thesis", "tour")->at("false_object_voxels").get<int64_t>();
       fv += StrCat(" ", j->seg, " ", f, ";");
-      if (j->seg == "detector") det = j;
-      else if (min_other < 0 || f < min_other) min_other = f;
+      if (j->seg == "detector")
+        det = j;
+      else if (min_other < 0 || f < min_other)
+        min_other = f;
     }
     if (det && min_other >= 0) {
       const int64_t f = MapOf(*det, "thesis", "tour")->at("false_object_voxels").get<int64_t>();
-      out->findings.push_back(StrCat("\"YOLO produces fewer false positives than the other "
-                                     "methods\" (detector stand-in)", tag, ": false object voxels",
-                                     fv, " ", Held(f < min_other), "."));
+      out->findings.push_back(
+          StrCat("\"YOLO produces fewer false positives than the other "
+                 "methods\" (detector stand-in)",
+                 tag, ": false object voxels", fv, " ", Held(f < min_other), "."));
     }
     // 3. Tables labelled as laptops by the 3D methods.
     for (const Job* j : js) {
@@ -94,11 +100,13 @@ void Findings(const std::vector<Job>& jobs, AggregateOutput* out) {
         total += n;
         if (n > worst_n) worst_n = n, worst = p;
       }
-      out->findings.push_back(StrCat(
-          "\"A cluster imaging a table is labelled laptop\" (", j->seg, ")", tag, ": table voxels "
-          "labelled laptop ", conf[table][laptop].get<int64_t>(), " of ", total,
-          " labelled as another object class (most frequent: ",
-          worst < 0 ? "none" : sem::ClassName(worst), "); ", Held(worst == laptop), "."));
+      out->findings.push_back(
+          StrCat("\"A cluster imaging a table is labelled laptop\" (", j->seg, ")", tag,
+                 ": table voxels "
+                 "labelled laptop ",
+                 conf[table][laptop].get<int64_t>(), " of ", total,
+                 " labelled as another object class (most frequent: ",
+                 worst < 0 ? "none" : sem::ClassName(worst), "); ", Held(worst == laptop), "."));
     }
     // 4. Later-visited rooms get higher probability; 5. small objects in the lists.
     for (const Job* j : js) {
@@ -109,12 +117,14 @@ void Findings(const std::vector<Job>& jobs, AggregateOutput* out) {
         lo += e.at("later_lower").get<int>();
         const int c = e.at("cls").get<int>();
         if (c == mug || c == bottle)
-          small_missing += e.at("not_in_list").get<int>(), small_inst += e.at("instances").get<int>();
+          small_missing += e.at("not_in_list").get<int>(),
+              small_inst += e.at("instances").get<int>();
       }
       out->findings.push_back(StrCat(
           "\"Objects in the later rooms have a higher probability\" (", j->seg, ")", tag,
           ": instance pairs in rooms with different last visits, later room more probable in ", hi,
-          ", less in ", lo, "; ", hi + lo == 0 ? "**not testable** (no such pair in the lists)" : Held(hi > lo),
+          ", less in ", lo, "; ",
+          hi + lo == 0 ? "**not testable** (no such pair in the lists)" : Held(hi > lo),
           ". Small objects (mugs, bottles) missing from the lists: ", small_missing, " of ",
           small_inst, "."));
     }
@@ -128,21 +138,30 @@ void Findings(const std::vector<Job>& jobs, AggregateOutput* out) {
     seg_s[j.seg] = Num(j.r->at("timing"), "segment_s");
     const json& m = j.r->at("memory");
     if (mem.empty())
-      mem = StrCat("Memory: the full per-class grid (", m.at("bins").get<int64_t>(), " bins, 8 classes) holds ",
-                   m.at("map_bytes").get<int64_t>(), " B measured (", m.at("map_bytes_1000_labels").get<int64_t>(),
-                   " B computed for 1000 labels) vs ", m.at("lifelong_bytes").get<int64_t>(),
-                   " B of lifelong lists (", j.seg, ", measured): the thesis's memory argument (4.3) ",
-                   Held(m.at("map_bytes").get<double>() > 100 * m.at("lifelong_bytes").get<double>()),
-                   " by a factor ", FormatReal(Ratio(m.at("map_bytes").get<double>(), m.at("lifelong_bytes").get<double>()), 0), ".");
+      mem = StrCat(
+          "Memory: the full per-class grid (", m.at("bins").get<int64_t>(),
+          " bins, 8 classes) holds ", m.at("map_bytes").get<int64_t>(), " B measured (",
+          m.at("map_bytes_1000_labels").get<int64_t>(), " B computed for 1000 labels) vs ",
+          m.at("lifelong_bytes").get<int64_t>(), " B of lifelong lists (", j.seg,
+          ", measured): the thesis's memory argument (4.3) ",
+          Held(m.at("map_bytes").get<double>() > 100 * m.at("lifelong_bytes").get<double>()),
+          " by a factor ",
+          FormatReal(Ratio(m.at("map_bytes").get<double>(), m.at("lifelong_bytes").get<double>()),
+                     0),
+          ".");
   }
-  out->findings.push_back(StrCat("Sub-images per frame (thesis: 49 / 5.80 / 14.66 / 38.79 for "
-                                 "sliding window / YOLO / RGS / CPC):", sub));
+  out->findings.push_back(
+      StrCat("Sub-images per frame (thesis: 49 / 5.80 / 14.66 / 38.79 for "
+             "sliding window / YOLO / RGS / CPC):",
+             sub));
   if (seg_s.count("sliding_window") && seg_s["sliding_window"] > 0) {
     for (const char* s : {"region_growing", "cpc", "detector"})
       if (seg_s.count(s))
         times += StrCat(" ", s, " ", FormatReal(seg_s[s] / seg_s["sliding_window"], 1), "x;");
-    out->findings.push_back(StrCat("Segmentation time / sliding window's, measured on this machine "
-                                   "(thesis: RGS 386x, CPC 33x; timing, not golden):", times));
+    out->findings.push_back(
+        StrCat("Segmentation time / sliding window's, measured on this machine "
+               "(thesis: RGS 386x, CPC 33x; timing, not golden):",
+               times));
   }
   if (!mem.empty()) out->findings.push_back(mem);
 }
@@ -179,7 +198,8 @@ void Plots(const std::vector<Job>& jobs, AggregateOutput* out) {
       PlotSeries s;
       s.label = StrCat(sem::ClassName(c), " (list)");
       s.style = "points";
-      for (const json& p4 : e.at("positions")) s.x.push_back(p4[0].get<double>()), s.y.push_back(p4[1].get<double>());
+      for (const json& p4 : e.at("positions"))
+        s.x.push_back(p4[0].get<double>()), s.y.push_back(p4[1].get<double>());
       if (!s.x.empty()) q.series.push_back(std::move(s));
     }
     for (int c : tracked) {
@@ -187,7 +207,8 @@ void Plots(const std::vector<Job>& jobs, AggregateOutput* out) {
       s.label = StrCat(sem::ClassName(c), " (truth)");
       s.style = "points";
       for (const json& t : j.r->at("truth_objects"))
-        if (t[0].get<int>() == c) s.x.push_back(t[1].get<double>()), s.y.push_back(t[2].get<double>());
+        if (t[0].get<int>() == c)
+          s.x.push_back(t[1].get<double>()), s.y.push_back(t[2].get<double>());
       q.series.push_back(std::move(s));
     }
     out->plots.push_back(std::move(q));

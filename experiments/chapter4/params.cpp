@@ -110,8 +110,7 @@ std::vector<ParamSpec> ParamSpecs() {
   add("params.train.homes", ParamType::kIntList, Value(L{101, 102, 103}), 0, 1e9,
       "seeds of the homes whose rendered crops train the bow_svm labeller");
   add("params.train.per_object", ParamType::kInt, Value(8), 1, 1000, "views per object");
-  add("params.train.background", ParamType::kInt, Value(20), 0, 10000,
-      "'other' crops per room");
+  add("params.train.background", ParamType::kInt, Value(20), 0, 10000, "'other' crops per room");
   add("params.train.seed", ParamType::kInt, Value(1), 0, 1e9, "dictionary k-means seed");
   add("params.bow.dictionary", ParamType::kInt, Value(100), 2, 10000, "|D| visual words");
   add("params.bow.svm_c", ParamType::kReal, Value(10.0), 1e-4, 1e6, "C-SVC cost");

@@ -30,7 +30,8 @@ FrameOut ProcessFrame(const synth::HomeRenderer& renderer, const Setup& setup,
   Timer t;
   const synth::HomeFrame fr = renderer.Render(pose.T_world_camera, setup.tour.kinect,
                                               setup.tour.exposure_gain, DeriveSeed(tour_seed, f));
-  const PointCloud cloud = synth::DepthToOrganisedCloud(fr.depth_mm, fr.rgb, setup.tour.kinect.camera);
+  const PointCloud cloud =
+      synth::DepthToOrganisedCloud(fr.depth_mm, fr.rgb, setup.tour.kinect.camera);
   out.render_s = t.Seconds();
   t.Restart();
   std::vector<sem::Segment> segs;
@@ -103,9 +104,8 @@ FrameOut ProcessFrame(const synth::HomeRenderer& renderer, const Setup& setup,
 }  // namespace
 
 void RunTour(const synth::HomeScene& scene, const Setup& setup, const sem::BowSvmLabeller* bow,
-             const sem::SemanticVoxelMap& grid, double time_offset, uint64_t tour_seed,
-             int threads, TourStats* stats,
-             const std::function<void(const std::vector<Observation>&)>& sink) {
+             const sem::SemanticVoxelMap& grid, double time_offset, uint64_t tour_seed, int threads,
+             TourStats* stats, const std::function<void(const std::vector<Observation>&)>& sink) {
   HRIBENCH_CHECK(setup.labeller != sem::LabellerKind::kBowSvm || bow != nullptr);
   const synth::HomeRenderer renderer(scene);
   const std::vector<synth::HomePose> poses = synth::PlanHomeTour(scene.layout, setup.tour);
@@ -121,8 +121,8 @@ void RunTour(const synth::HomeScene& scene, const Setup& setup, const sem::BowSv
     outs.assign(b1 - b0, FrameOut{});
     ParallelFor(b1 - b0, threads, [&](size_t k) {
       const int f = frames[b0 + k];
-      outs[k] = ProcessFrame(renderer, setup, bow, grid, detectable,
-                             poses[static_cast<size_t>(f)], f, time_offset, tour_seed);
+      outs[k] = ProcessFrame(renderer, setup, bow, grid, detectable, poses[static_cast<size_t>(f)],
+                             f, time_offset, tour_seed);
     });
     for (const FrameOut& o : outs) {
       stats->frames += 1;
@@ -162,7 +162,8 @@ MapQuality EvaluateMap(const sem::SemanticVoxelMap& map, const std::vector<int8_
   MapQuality q;
   const int N = sem::kNumClasses;
   const int other = static_cast<int>(sem::SemanticClass::kOther);
-  q.confusion.assign(static_cast<size_t>(N + 1), std::vector<int64_t>(static_cast<size_t>(N + 1), 0));
+  q.confusion.assign(static_cast<size_t>(N + 1),
+                     std::vector<int64_t>(static_cast<size_t>(N + 1), 0));
   for (size_t b = 0; b < truth.size(); ++b) {
     const int g = truth[b];
     const int p = map.Label(static_cast<int64_t>(b));
@@ -206,7 +207,8 @@ LocalisationQuality EvaluateLocalisation(const sem::PositionList& list, int cls,
   const int best = list.Best();
   if (best >= 0 && !inst.empty()) {
     double d = 1e9;
-    for (const auto& i : inst) d = std::min(d, static_cast<double>((e[static_cast<size_t>(best)].position - i.c).norm()));
+    for (const auto& i : inst)
+      d = std::min(d, static_cast<double>((e[static_cast<size_t>(best)].position - i.c).norm()));
     q.top1_error = d;
   }
   double rank_sum = 0;
@@ -226,7 +228,8 @@ LocalisationQuality EvaluateLocalisation(const sem::PositionList& list, int cls,
   for (const auto& a : inst)
     for (const auto& b : inst) {
       if (a.entry < 0 || b.entry < 0 || a.entry == b.entry) continue;
-      if (room_last_visit[static_cast<size_t>(a.room)] <= room_last_visit[static_cast<size_t>(b.room)])
+      if (room_last_visit[static_cast<size_t>(a.room)] <=
+          room_last_visit[static_cast<size_t>(b.room)])
         continue;  // a must be in the later-visited room
       const float pa = e[static_cast<size_t>(a.entry)].probability;
       const float pb = e[static_cast<size_t>(b.entry)].probability;
@@ -240,7 +243,8 @@ std::vector<SearchTrial> RunSearchTrials(const sem::LifelongLocaliser& loc,
                                          const synth::HomeLayout& layout, const Setup& setup) {
   std::vector<int> candidates;
   for (const auto& o : layout.objects)
-    if (o.present && std::count(loc.objects().begin(), loc.objects().end(), static_cast<int>(o.cls)))
+    if (o.present &&
+        std::count(loc.objects().begin(), loc.objects().end(), static_cast<int>(o.cls)))
       candidates.push_back(o.id);
   std::vector<SearchTrial> out;
   if (candidates.empty()) return out;
@@ -264,7 +268,8 @@ std::vector<SearchTrial> RunSearchTrials(const sem::LifelongLocaliser& loc,
     tr.list_size = static_cast<int>(list.entries().size());
     const auto r = sem::ActiveSearch(&list, [&](const Eigen::Vector3f& p) {
       for (const auto& o : truth.truth)
-        if (o.present && static_cast<int>(o.cls) == tr.cls && (o.centroid - p).norm() <= setup.found_radius)
+        if (o.present && static_cast<int>(o.cls) == tr.cls &&
+            (o.centroid - p).norm() <= setup.found_radius)
           return true;
       return false;
     });

@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 #include <array>
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
