@@ -1,7 +1,8 @@
 // End-to-end test of the chapter4 experiment through the real executable on a tiny profile (3
 // frames of the tour at 320x240, oracle labeller, two segmenters): identical non-timing tables for
-// --jobs 1 and 2, the sliding window's 7x7 windows, the memory argument measured, a config error
-// naming the field.
+// --jobs 1 and 2, the sliding window's 7x7 windows, the memory argument measured, `hribench data
+// home` byte-identical for the same seed, a config error naming the field.
+#include <algorithm>
 #include <catch.hpp>
 #include <sstream>
 
@@ -64,6 +65,20 @@ TEST_CASE("chapter4 end to end on a tiny synthetic tour") {
   CHECK(!CsvCell(summary, "cpc,oracle,log_odds,tour", "observed").empty());
   CHECK(CsvCell(summary, "cpc,oracle,thesis,tour", "observed") ==
         CsvCell(summary, "cpc,oracle,counting,tour", "observed"));
+  // `hribench data home`: same seed, same bytes; visit 2 lists its changes.
+  for (const char* d : {"/home1", "/home2"}) {
+    r = testing::RunHribench("data home frames=2 visits=2 image_scale=0.5 --out " + tmp.path + d);
+    INFO(r.out);
+    REQUIRE(r.code == 0);
+  }
+  CHECK(ReadFile(tmp.path + "/home1/visit_2/rgb/000001.png") ==
+        ReadFile(tmp.path + "/home2/visit_2/rgb/000001.png"));
+  CHECK(ReadFile(tmp.path + "/home1/visit_1/instance/000000.png") ==
+        ReadFile(tmp.path + "/home2/visit_1/instance/000000.png"));
+  const std::string poses = ReadFile(tmp.path + "/home1/visit_1/poses.csv");
+  CHECK(std::count(poses.begin(), poses.end(), '\n') == 3);
+  const std::string changes = ReadFile(tmp.path + "/home1/visit_2/changes.csv");
+  CHECK(std::count(changes.begin(), changes.end(), '\n') >= 4);  // header + >= 3 changes
   r = testing::RunHribench("run " + cfg + " segmenter=yolo --dry-run --out " + tmp.path + "/bad");
   CHECK(r.code == 2);
   CHECK(r.out.find("params.segmenter") != std::string::npos);
