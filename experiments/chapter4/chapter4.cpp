@@ -108,7 +108,8 @@ sem::BowSvmLabeller TrainedLabeller(JobContext& ctx, const Setup& setup) {
   StageSpec spec;
   spec.name = "ch4_bow_labeller";
   for (const auto& [key, v] : ctx.params())
-    if (key.rfind("params.bow.", 0) == 0 || key.rfind("params.train.", 0) == 0)
+    if (key.rfind("params.bow.", 0) == 0 || key.rfind("params.train.", 0) == 0 ||
+        key == "dataset.image_scale")  // the crops are rendered with the tour's camera
       spec.params[key] = v;
   spec.code_version = "2";  // 2: balanced training views
   const Artifact art = ctx.Stage(spec, [&]() -> std::string {
