@@ -15,7 +15,8 @@ SUFFIX := $(if $(filter default,$(PROFILE)),,-$(PROFILE))
 
 .PHONY: compare-real-scans all setup build test reproduce reproduce-chapter3 reproduce-chapter5 \
         reproduce-chapter6 reproduce-chapter7 reproduce-chapter8 check bench golden \
-        data-chapter3 data-chapter5 data-chapter6 data-chapter7 fuzz clean format
+        data-chapter3 data-chapter5 data-chapter6 data-chapter7 fuzz clean format report \
+        screenshots
 
 all: build
 
@@ -113,7 +114,19 @@ check:
 	  if [ -d results/runs/$$name/latest ]; then \
 	    $(HRIBENCH) check results/runs/$$name/latest --against $$g || status=1; \
 	  else echo "check: no run for golden $$name"; status=1; fi; \
-	done; exit $$status
+	done; \
+	$(HRIBENCH) report results --check || status=1; exit $$status
+
+# report: rebuild results/index.html (every run of every chapter, newest first).
+report: build
+	@$(HRIBENCH) report results
+
+# screenshots: the top of each chapter's latest small-profile report, rendered in headless
+# Chromium, as docs/screenshots/<chapter>.png (runs the small profile of every chapter first;
+# finished jobs come from the cache).
+screenshots:
+	@$(MAKE) --no-print-directory reproduce PROFILE=small
+	@$(HRIBENCH) report results --check --screenshots docs/screenshots
 
 # golden: bless the latest small-profile runs as the new golden tables (review the diff!).
 golden:

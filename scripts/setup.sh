@@ -14,6 +14,9 @@ PACKAGES=(
   nlohmann-json3-dev zlib1g-dev libpng-dev libjpeg-dev
   clang libclang-rt-14-dev ccache
   sctk libpocketsphinx-dev pocketsphinx-en-us espeak-ng flite
+  # Only for the browser check of the reports (browser_check_test, `hribench report --check`,
+  # make screenshots): headless Chromium and the font the reports and plots use.
+  chromium fonts-dejavu-core
 )
 if [[ "${1:-}" == "--slurm" ]]; then
   PACKAGES+=(slurmctld slurmd slurm-client munge)

@@ -58,6 +58,7 @@
 #include "core/util/timer.h"
 #include "experiments/harness/experiment.h"
 #include "experiments/harness/outputs.h"
+#include "experiments/chapter3/figures.h"
 #include "experiments/chapter3/select_command.h"
 
 namespace hribench::exp {
@@ -1798,6 +1799,7 @@ AggregateOutput Chapter3Experiment::Aggregate(const std::vector<JobOutcome>& job
   out.findings.push_back(StrCat(r["train_frames"].get<int>(), " training frames, ",
                                 r["test_frames"].get<int>(), " test frames; job time ",
                                 r["timing_s"]["total"].get<double>(), " s."));
+  AddChapter3Figures(&out, std::string(HRIBENCH_SOURCE_DIR) + "/results/reference/thesis");
   return out;
 }
 

@@ -31,6 +31,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/cloud/benchmark.h"
@@ -1141,6 +1142,8 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   fig6.title = "Normalised r_abs vs r_rel per selection rule (highlight: best rscore)";
   fig6.xlabel = "n(r_abs)";
   fig6.ylabel = "n(r_rel)";
+  fig6.xmin = fig6.ymin = 0;
+  fig6.xmax = fig6.ymax = 1;
   for (const auto& dname : datasets) {
     std::map<std::string, std::pair<double, double>> sum;  // rule -> (rabs, rrel)
     std::map<std::string, std::pair<int, int>> cnt;
@@ -1183,8 +1186,10 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
     if (!pts.x.empty()) fig6.series.push_back(pts);
     if (bi >= 0) {
       best.AddRow({dname, order[bi], bs});
-      fig6.series.push_back(
-          {dname + " best (" + order[bi] + ")", {na[bi]}, {nr[bi]}, {}, "points"});
+      PlotSeries b{dname + " best (" + order[bi] + ")", {na[bi]}, {nr[bi]}, {}, "points"};
+      b.color_key = dname;  // the dataset's colour, another marker
+      b.dash = 1;
+      fig6.series.push_back(b);
     }
   }
   if (!all.rows.empty()) out.tables.push_back(all);
@@ -1195,6 +1200,8 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   Plot fig5 = MakePlot("figure_5_5_relative_repeatability_b_vs_a",
                        "Relative repeatability of SBP without RF (b) against SBP with RF (a)",
                        "scale (mr)", "r_rel (b vs a)");
+  fig5.ymin = 0;
+  fig5.ymax = 1;
   Plot fig3 = MakePlot("figure_5_3_detector_time_vs_cloud_size",
                        "SBP keypoint detection with RF at every point: time vs cloud size",
                        "points", "time (s)");
@@ -1234,13 +1241,26 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
         MakePlot(StrCat("figure_", f.det_time, "_detector_time_", Slug(dname)),
                  dname + ": detection time per input point", "scale (mr)", "time per point (us)");
     pt.logy = true;
+    pa.ymin = 0;
+    pr.ymin = 0;
+    pr.ymax = 1;
     std::map<std::string, PlotSeries> sa, sr, st;
+    std::vector<double> noises;  // the secondary variable: one line type per noise level
+    for (const auto* r : det)
+      if ((*r)["dataset"] == dname) noises.push_back(J(*r, "noise_mr"));
+    std::sort(noises.begin(), noises.end());
+    noises.erase(std::unique(noises.begin(), noises.end()), noises.end());
     for (const auto* r : det) {
       if ((*r)["dataset"] != dname) continue;
       const std::string m = (*r)["method"];
       if (m == "det_sbp_frame") continue;
       const std::string label = StrCat(MethodLabel(m), " noise ", J(*r, "noise_mr"));
-      for (auto* s : {&sa[label], &sr[label], &st[label]}) s->label = label;
+      for (auto* s : {&sa[label], &sr[label], &st[label]}) {
+        s->label = label;
+        s->color_key = MethodLabel(m);
+        s->dash = static_cast<int>(
+            std::lower_bound(noises.begin(), noises.end(), J(*r, "noise_mr")) - noises.begin());
+      }
       sa[label].x.push_back(J(*r, "scale"));
       sa[label].y.push_back(J(*r, "rabs"));
       if (std::isfinite(J(*r, "rrel"))) {
@@ -1344,21 +1364,39 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   }
   for (const auto& dname : datasets) {
     const FigNums f = FiguresFor(dname);
+    // One panel per (noise, scale) like the thesis's Figs. 5.12/5.14/5.15: rows = noise levels,
+    // columns = scales, one colour per descriptor, both axes [0, 1].
     Plot pp = MakePlot(StrCat("figure_", f.pr, "_precision_recall_", Slug(dname)),
-                       dname + ": matching 1-precision vs recall", "1 - precision", "recall");
+                       dname + ": matching recall vs 1 - precision, per noise level and scale",
+                       "1 - precision", "recall");
+    pp.xmin = pp.ymin = 0;
+    pp.xmax = pp.ymax = 1;
     Plot ptc = MakePlot(StrCat("figure_", f.desc_time, "_time_per_correspondence_", Slug(dname)),
                         dname + ": description + matching time per correspondence", "scale (mr)",
                         "time (ms)");
     ptc.logy = true;
     std::map<std::string, PlotSeries> stc;
+    std::vector<double> noises, scales;
+    for (const auto* r : desc)
+      if ((*r)["dataset"] == dname) {
+        noises.push_back(J(*r, "noise_mr"));
+        scales.push_back(J(*r, "scale"));
+      }
+    for (auto* v : {&noises, &scales}) {
+      std::sort(v->begin(), v->end());
+      v->erase(std::unique(v->begin(), v->end()), v->end());
+    }
+    auto index_of = [](const std::vector<double>& v, double x) {
+      return static_cast<int>(std::lower_bound(v.begin(), v.end(), x) - v.begin());
+    };
+    pp.panel_columns = static_cast<int>(scales.size());
+    std::vector<std::pair<std::tuple<int, int, int>, PlotSeries>> panels;
     for (const auto* r : desc) {
       if ((*r)["dataset"] != dname) continue;
       const std::string m = (*r)["method"];
-      PlotSeries s{StrCat(MethodLabel(m), " s", J(*r, "scale"), " n", J(*r, "noise_mr")),
-                   {},
-                   {},
-                   {},
-                   "lines"};
+      PlotSeries s{MethodLabel(m), {}, {}, {}, "lines"};
+      s.panel = StrCat("noise ", FormatReal(J(*r, "noise_mr"), 2), " mr, scale ",
+                       FormatReal(J(*r, "scale"), 1), " mr");
       const auto& prec = (*r)["precision"];
       const auto& rec = (*r)["recall"];
       for (size_t i = 0; i < prec.size(); ++i) {
@@ -1366,18 +1404,28 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
         s.x.push_back(1.0 - prec[i].get<double>());
         s.y.push_back(rec[i].get<double>());
       }
-      if (!s.x.empty()) pp.series.push_back(s);
+      static const std::vector<std::string> kOrder = {"desc_sbp", "desc_shot", "desc_fpfh",
+                                                      "desc_si"};
+      const int mi = static_cast<int>(std::find(kOrder.begin(), kOrder.end(), m) - kOrder.begin());
+      if (!s.x.empty())
+        panels.push_back({{index_of(noises, J(*r, "noise_mr")), index_of(scales, J(*r, "scale")), mi},
+                          std::move(s)});
       const std::string label = StrCat(MethodLabel(m), " noise ", J(*r, "noise_mr"));
       stc[label].label = label;
+      stc[label].color_key = MethodLabel(m);
+      stc[label].dash = index_of(noises, J(*r, "noise_mr"));
       stc[label].x.push_back(J(*r, "scale"));
       stc[label].y.push_back(std::max(1e-6, J(*r, "time_per_correspondence_ms")));
     }
+    std::stable_sort(panels.begin(), panels.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& ps : panels) pp.series.push_back(std::move(ps.second));
     for (auto& [l, s] : stc) ptc.series.push_back(s);
     if (!pp.series.empty()) out.plots.push_back(pp);
     if (!ptc.series.empty()) out.plots.push_back(ptc);
   }
 
-  // Findings: which of the thesis's claims hold on our data.
+  // Claims: the thesis's quantitative statements of 5.1.4 checked on our data.
   auto mean_of = [](const std::vector<const json*>& rs, const std::string& method,
                     const char* key) {
     double s = 0;
@@ -1389,25 +1437,68 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
       }
     return n ? s / n : std::nan("");
   };
+  // A claim whose data failed the sanity gate is "not checked" with the gate as the reason.
+  auto add_claim = [&](Claim c, bool holds, const std::string& gate, const std::string& caveat) {
+    if (!gate.empty()) {
+      c.verdict = Verdict::kNotChecked;
+      c.why = gate + (c.why.empty() ? "" : "; test: " + c.why);
+    } else {
+      c.verdict = holds ? Verdict::kHolds : Verdict::kDoesNotHold;
+    }
+    c.why += caveat;
+    out.claims.push_back(std::move(c));
+  };
+  auto not_checked = [&](Claim c, const std::string& why) {
+    c.verdict = Verdict::kNotChecked;
+    c.why = why;
+    out.claims.push_back(std::move(c));
+  };
   const double rr_sbp = mean_of(det, "det_sbp", "rrel"), rr_iss = mean_of(det, "det_iss", "rrel"),
                rr_har = mean_of(det, "det_harris", "rrel");
   std::string det_caveat;
   const std::string det_gate = sanity_gate(det, &det_caveat);
-  if (std::isfinite(rr_sbp) && std::isfinite(rr_iss) && std::isfinite(rr_har)) {
-    const double lo = std::min(rr_iss, rr_har) - 0.1, hi = std::max(rr_iss, rr_har) + 0.1;
-    out.findings.push_back(
-        StrCat("**\"SBP has similar relative repeatability to ISS and Harris3D\"**: ",
-               !det_gate.empty()                ? det_gate
-               : (rr_sbp >= lo && rr_sbp <= hi) ? "holds"
-                                                : (rr_sbp > hi ? "SBP is better" : "does not hold"),
-               " on our data (mean r_rel SBP ", FormatReal(rr_sbp, 3), ", ISS ",
-               FormatReal(rr_iss, 3), ", Harris3D ", FormatReal(rr_har, 3),
-               "; similar = within 0.1 of the range)", det_caveat, "."));
-    const double ra_sbp = mean_of(det, "det_sbp", "rabs"), ra_iss = mean_of(det, "det_iss", "rabs"),
-                 ra_har = mean_of(det, "det_harris", "rabs");
-    out.findings.push_back(StrCat("Mean r_abs (keypoints repeatable per pair): SBP ",
-                                  FormatReal(ra_sbp, 1), ", ISS ", FormatReal(ra_iss, 1),
-                                  ", Harris3D ", FormatReal(ra_har, 1), "."));
+  {
+    Claim c;
+    c.section = "5.1.4.1, Figs. 5.7-5.10";
+    c.claim = "SBP has similar relative repeatability to ISS and Harris 3D";
+    c.thesis = "figures only (no number given)";
+    c.link = "table_5_repeatability";
+    if (std::isfinite(rr_sbp) && std::isfinite(rr_iss) && std::isfinite(rr_har)) {
+      const double lo = std::min(rr_iss, rr_har) - 0.1, hi = std::max(rr_iss, rr_har) + 0.1;
+      c.ours = StrCat("mean r_rel SBP ", FormatReal(rr_sbp, 3), ", ISS ", FormatReal(rr_iss, 3),
+                      ", Harris3D ", FormatReal(rr_har, 3));
+      c.why = StrCat("similar = within 0.1 of the ISS-Harris3D range",
+                     rr_sbp > hi ? " (SBP is better)" : "");
+      add_claim(c, rr_sbp >= lo, det_gate, det_caveat);
+      const double ra_sbp = mean_of(det, "det_sbp", "rabs"),
+                   ra_iss = mean_of(det, "det_iss", "rabs"),
+                   ra_har = mean_of(det, "det_harris", "rabs");
+      out.findings.push_back(StrCat("Mean r_abs (keypoints repeatable per pair): SBP ",
+                                    FormatReal(ra_sbp, 1), ", ISS ", FormatReal(ra_iss, 1),
+                                    ", Harris3D ", FormatReal(ra_har, 1), "."));
+    } else {
+      not_checked(c, "the sweep has no SBP, ISS and Harris3D detector jobs");
+    }
+  }
+  const double tp_sbp = mean_of(det, "det_sbp", "time_per_point_us"),
+               tp_iss = mean_of(det, "det_iss", "time_per_point_us"),
+               tp_har = mean_of(det, "det_harris", "time_per_point_us");
+  {
+    Claim c;
+    c.section = "5.1.4.1, Figs. 5.8, 5.11";
+    c.claim =
+        "The SBP keypoint detector offers a uniform detection time which is always lower than for "
+        "the real-value detectors";
+    c.thesis = "figures only (no number given)";
+    c.link = "table_5_repeatability";
+    if (std::isfinite(tp_sbp) && (std::isfinite(tp_iss) || std::isfinite(tp_har))) {
+      c.ours = StrCat("mean time per input point: SBP ", FormatReal(tp_sbp, 3), " us, ISS ",
+                      FormatReal(tp_iss, 3), " us, Harris3D ", FormatReal(tp_har, 3), " us");
+      c.why = "means over the sweep; measured on this machine";
+      add_claim(c, !(tp_iss <= tp_sbp) && !(tp_har <= tp_sbp), "", "");
+    } else {
+      not_checked(c, "the sweep has no SBP and real-valued detector jobs");
+    }
   }
   std::map<std::string, double> mean_auc, mean_time;
   // The thesis states its precision-recall claims for Random Views (5.1.4.2, Fig. 5.12): check
@@ -1416,6 +1507,8 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   for (const auto* r : desc)
     if ((*r)["dataset"] == "Random Views") desc_pr.push_back(r);
   const std::string pr_scope = desc_pr.empty() ? "over all datasets" : "on Random Views";
+  const std::string pr_link =
+      desc_pr.empty() ? "table_5_matching_auc" : "figure_5_12_precision_recall_random_views";
   if (desc_pr.empty()) desc_pr = desc;
   for (const char* m : {"desc_sbp", "desc_shot", "desc_fpfh", "desc_si"}) {
     const double a = mean_of(desc_pr, m, "auc");
@@ -1425,51 +1518,82 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   }
   std::string pr_caveat;
   const std::string pr_gate = sanity_gate(desc_pr, &pr_caveat);
-  if (mean_auc.size() >= 2) {
-    std::string best_d;
-    double best_a = -1;
-    std::string list;
-    for (const auto& [d, a] : mean_auc) {
-      list += StrCat(list.empty() ? "" : ", ", d, " ", FormatReal(a, 3));
-      if (a > best_a) best_a = a, best_d = d;
+  {
+    Claim si;
+    si.section = "5.1.4.2, Fig. 5.12";
+    si.claim = "The best results are obtained with SI";
+    si.thesis = "figure only: SI best precision-recall on Random Views";
+    si.link = pr_link;
+    Claim sbp;
+    sbp.section = "5.1.4.2, Fig. 5.12";
+    sbp.claim = "SBP outperforms FPFH and SHOT, which usually have a low recall";
+    sbp.thesis = "figure only: SBP above FPFH and SHOT";
+    sbp.link = pr_link;
+    if (mean_auc.size() >= 2) {
+      std::string best_d, list;
+      double best_a = -1;
+      for (const auto& [d, a] : mean_auc) {
+        list += StrCat(list.empty() ? "" : ", ", d, " ", FormatReal(a, 3));
+        if (a > best_a) best_a = a, best_d = d;
+      }
+      si.ours = sbp.ours = "mean AUC " + pr_scope + ": " + list;
+      si.why = "best mean area under the precision-recall curve" +
+               (best_d == "SI" ? std::string() : " (best: " + best_d + ")");
+      add_claim(si, best_d == "SI", pr_gate, pr_caveat);
+      if (mean_auc.count("SBP") && mean_auc.count("SHOT") && mean_auc.count("FPFH")) {
+        sbp.why = "SBP's mean AUC above both";
+        add_claim(sbp,
+                  mean_auc["SBP"] > mean_auc["SHOT"] && mean_auc["SBP"] > mean_auc["FPFH"],
+                  pr_gate, pr_caveat);
+      } else {
+        not_checked(sbp, "the sweep lacks SBP, SHOT or FPFH descriptor jobs");
+      }
+    } else {
+      not_checked(si, "the sweep has fewer than two descriptors");
+      not_checked(sbp, "the sweep has fewer than two descriptors");
     }
-    out.findings.push_back(StrCat("**\"SI gives the best precision-recall\"**: ",
-                                  !pr_gate.empty() ? pr_gate
-                                  : best_d == "SI" ? "holds"
-                                                   : "does not hold (best: " + best_d + ")",
-                                  " ", pr_scope, " (mean AUC ", list, ")", pr_caveat, "."));
-    if (mean_auc.count("SBP") && mean_auc.count("SHOT") && mean_auc.count("FPFH"))
-      out.findings.push_back(
-          StrCat("**\"SBP outperforms FPFH and SHOT\"** (precision-recall): ",
-                 !pr_gate.empty() ? pr_gate
-                 : mean_auc["SBP"] > mean_auc["SHOT"] && mean_auc["SBP"] > mean_auc["FPFH"]
-                     ? "holds"
-                     : "does not hold",
-                 " ", pr_scope, pr_caveat, "."));
   }
-  if (mean_time.count("SBP") && mean_time.size() >= 2) {
-    bool faster = true;
-    for (const auto& [d, t] : mean_time)
-      if (d != "SBP" && t <= mean_time["SBP"]) faster = false;
-    std::string list;
-    for (const auto& [d, t] : mean_time) list += StrCat(list.empty() ? "" : ", ", d, " ", t, " ms");
-    out.findings.push_back(
-        StrCat("**\"SBP is faster\"** (description + matching per "
-               "correspondence): ",
-               faster ? "holds" : "does not hold", " (", list, ")."));
+  {
+    Claim c;
+    c.section = "5.1.4.2, Figs. 5.13, 5.16";
+    c.claim =
+        "The stable generation and matching computational time of the SBP descriptor clearly "
+        "improves real-value descriptors";
+    c.thesis = "figures only (no number given)";
+    c.link = "table_5_matching_auc";
+    if (mean_time.count("SBP") && mean_time.size() >= 2) {
+      bool faster = true;
+      std::string list;
+      for (const auto& [d, t] : mean_time) {
+        if (d != "SBP" && t <= mean_time["SBP"]) faster = false;
+        list += StrCat(list.empty() ? "" : ", ", d, " ", FormatReal(t, 4), " ms");
+      }
+      c.ours = "mean time per correspondence: " + list;
+      c.why = "SBP below every other descriptor; measured on this machine";
+      add_claim(c, faster, "", "");
+    } else {
+      not_checked(c, "the sweep lacks SBP or a real-valued descriptor");
+    }
   }
-  const double tp_sbp = mean_of(det, "det_sbp", "time_per_point_us"),
-               tp_iss = mean_of(det, "det_iss", "time_per_point_us"),
-               tp_har = mean_of(det, "det_harris", "time_per_point_us");
-  if (std::isfinite(tp_sbp) && (std::isfinite(tp_iss) || std::isfinite(tp_har)))
-    out.findings.push_back(
-        StrCat("**\"The SBP detector is faster than the real-valued "
-               "detectors\"**: ",
-               (!(tp_iss <= tp_sbp) && !(tp_har <= tp_sbp)) ? "holds" : "does not hold",
-               " (time per input point: SBP ", tp_sbp, " us, ISS ", tp_iss, " us, Harris3D ",
-               tp_har, " us)."));
+  {
+    Claim c;
+    c.section = "5.1.4.2, Table 5.2";
+    c.claim = "The SBP descriptor is 16 times smaller than FPFH";
+    c.thesis = "SBP 8 bytes, FPFH 132 bytes (16.5x)";
+    c.link = "table_5_2_descriptor_sizes";
+    if (sizes.count("SBP") && sizes.count("FPFH") && sizes["SBP"].second > 0) {
+      const double ratio = static_cast<double>(sizes["FPFH"].second) /
+                           static_cast<double>(sizes["SBP"].second);
+      c.ours = StrCat("SBP ", sizes["SBP"].second, " bytes, FPFH ", sizes["FPFH"].second,
+                      " bytes (", FormatReal(ratio, 1), "x)");
+      c.why = "ratio of the stored sizes >= 16";
+      add_claim(c, ratio >= 16.0, "", "");
+    } else {
+      not_checked(c, "the sweep lacks the SBP or FPFH descriptor");
+    }
+  }
   if (failed) out.findings.push_back(StrCat(failed, " job(s) failed; see the run log."));
-  out.findings.insert(out.findings.begin(), sanity_warnings.begin(), sanity_warnings.end());
+  out.warnings = sanity_warnings;
   return out;
 }
 

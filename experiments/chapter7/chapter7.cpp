@@ -462,7 +462,7 @@ AggregateOutput Chapter7::Aggregate(const std::vector<JobOutcome>& jobs) const {
   out.tables.push_back(tim);
 
   // --- findings (all on simulated data).
-  out.findings.push_back(StrCat("**All Chapter 7 results are on SIMULATED data.** ", kSimulated));
+  out.warnings.push_back(StrCat("**All Chapter 7 results are on SIMULATED data.** ", kSimulated));
   {
     // Table 7.1 targets.
     int frames_ok = 0, people_ok = 0, n = 0;
@@ -497,14 +497,18 @@ AggregateOutput Chapter7::Aggregate(const std::vector<JobOutcome>& jobs) const {
         }
       const double tau =
           static_cast<double>(concordant - discordant) / std::max(1, concordant + discordant);
-      out.findings.push_back(
-          StrCat("**\"Sequences in ascending order of difficulty\"** (", tr, ", ", cl,
-                 "): Kendall tau between sequence order and decreasing MOTA = ", FormatReal(tau, 3),
-                 " (1 = strictly harder with each sequence); ",
-                 tau > 0.5 ? "holds" : "does not clearly hold",
-                 " on the simulated sequences (whose paths follow the thesis's descriptions, so "
-                 "this checks the simulator as much as the trackers; it says nothing about the "
-                 "real InLiDa)."));
+      Claim c;
+      c.section = StrCat("7.2.1.1 (", tr, " tracker, ", cl, " clustering)");
+      c.claim = "The six sequences of the dataset were recorded in ascending order of difficulty";
+      c.thesis = "sequence order 1-6 = difficulty order";
+      c.ours = StrCat("Kendall tau (sequence order vs decreasing MOTA) = ", FormatReal(tau, 3));
+      c.verdict = tau > 0.5 ? Verdict::kHolds : Verdict::kDoesNotHold;
+      c.why =
+          "tau > 0.5 (1 = strictly harder with each sequence); SIMULATED sequences whose paths "
+          "follow the thesis's descriptions, so this checks the simulator as much as the "
+          "trackers and says nothing about the real InLiDa";
+      c.link = "table_7_tracking_accuracy";
+      out.claims.push_back(c);
     }
   }
   for (const auto& [key, v] : grid) {
@@ -528,12 +532,21 @@ AggregateOutput Chapter7::Aggregate(const std::vector<JobOutcome>& jobs) const {
       ++n;
     }
     if (n > 0)
-      out.findings.push_back(StrCat(
-          "**\"Projecting to the ground avoids clusters split by the beam separation\"**: mean "
-          "MOTA of the nearest-neighbour tracker over ",
-          n, " sequences, ground-plane clustering ", FormatReal(m2 / n, 3), " vs 3D clustering ",
-          FormatReal(m3 / n, 3), "; ", m2 > m3 ? "holds" : "does not hold",
-          " on the simulated sequences."));
+    {
+      Claim c;
+      c.section = "7.2.1";
+      c.claim =
+          "This projection helps to avoid the detection of different clusters based on the "
+          "separation of the beams of the lidar";
+      c.thesis = "no number given";
+      c.ours = StrCat("mean MOTA of the nearest-neighbour tracker over ", n,
+                      " sequences: ground-plane clustering ", FormatReal(m2 / n, 3),
+                      ", 3D clustering ", FormatReal(m3 / n, 3));
+      c.verdict = m2 > m3 ? Verdict::kHolds : Verdict::kDoesNotHold;
+      c.why = "ground-plane MOTA above 3D; on the SIMULATED sequences";
+      c.link = "table_7_tracking_accuracy";
+      out.claims.push_back(c);
+    }
   }
   {
     // Timing targets (measured, so like the timing table not byte-identical): the whole pipeline

@@ -662,6 +662,30 @@ AggregateOutput Chapter8::Aggregate(const std::vector<JobOutcome>& jobs) const {
     }
     out.findings.push_back(line);
   }
+  {
+    // Claim of 8.3: SBP descriptors + matching of a segmented view take around 0.14 s.
+    Claim c;
+    c.section = "8.3";
+    c.claim = "Both the extraction of descriptors and matching takes around 0.14 s";
+    c.thesis = "0.14 s (SBP, one object view, thesis's robot)";
+    c.link = "table_8_3_timings";
+    double worst = -1;
+    std::string list;
+    for (const auto& row : tim.rows) {
+      if (row[1].text != "sbp_ransac" || row[7].kind != Cell::Kind::kReal) continue;
+      worst = std::max(worst, row[7].real);
+      list += StrCat(list.empty() ? "" : ", ", row[0].text, " ", row[2].text, " ",
+                     FormatReal(row[7].real, 4), " s");
+    }
+    if (worst >= 0) {
+      c.ours = "median descr. + matching per instance: " + list;
+      c.verdict = worst <= 0.14 ? Verdict::kHolds : Verdict::kDoesNotHold;
+      c.why = "every SBP configuration at most 0.14 s; measured on this machine, oracle crop views";
+    } else {
+      c.why = "the sweep has no sbp_ransac job";
+    }
+    out.claims.push_back(c);
+  }
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include "experiments/harness/check.h"
 #include "experiments/harness/config.h"
 #include "experiments/harness/experiment.h"
+#include "experiments/harness/index.h"
 #include "experiments/harness/runner.h"
 #include "experiments/chapter3/select_command.h"
 #include "experiments/harness/slurm.h"
@@ -158,6 +159,17 @@ int main(int argc, char** argv) {
   data_cmd->add_option("overrides", data.overrides, "key=value overrides");
   data_cmd->add_option("-j,--jobs", data.threads, "threads");
 
+  ReportCommandOptions report;
+  auto* report_cmd = app.add_subcommand(
+      "report", "rebuild RESULTS/index.html: every run of every chapter, newest first");
+  report_cmd->add_option("results", report.results_dir, "results folder (default: results)");
+  report_cmd->add_flag("--check", report.check,
+                       "render the index and every latest report in headless Chromium: images, "
+                       "links, page width; screenshot in each run folder");
+  report_cmd->add_option("--run", report.run_dirs, "also check this run folder's report");
+  report_cmd->add_option("--screenshots", report.screenshots_dir,
+                         "copy each report's screenshot to DIR/<config>.png (docs/screenshots)");
+
   std::string select_table, select_out;
   auto* select_cmd = app.add_subcommand("select", "apply the descriptor-selection rule "
                                         "(Algorithm 1) to an accuracy table");
@@ -189,6 +201,7 @@ int main(int argc, char** argv) {
     }
     if (*status_cmd) return SlurmStatus(status_run, std::cout);
     if (app.got_subcommand("list")) return ListCommand();
+    if (*report_cmd) return ReportCommand(report);
     if (*bench_cmd) return BenchCommand(bench_name, bench_json, bench_threads, bench_quick);
     if (*check_cmd) {
       const CheckReport r = CheckAgainstGolden(check);

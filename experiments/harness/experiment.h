@@ -4,10 +4,12 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/util/table.h"
@@ -101,10 +103,28 @@ class JobContext {
 
 // A 2D plot drawn with gnuplot (PNG and SVG).
 struct PlotSeries {
+  PlotSeries() = default;
+  PlotSeries(std::string label_, std::vector<double> x_, std::vector<double> y_,
+             std::vector<double> y_err_ = {}, std::string style_ = "linespoints")
+      : label(std::move(label_)),
+        x(std::move(x_)),
+        y(std::move(y_)),
+        y_err(std::move(y_err_)),
+        style(std::move(style_)) {}
   std::string label;
   std::vector<double> x, y;
   std::vector<double> y_err;         // optional error bars (same size as y)
   std::string style = "linespoints"; // gnuplot style: lines, points, linespoints, boxes, yerrorbars
+  // Colour: MethodColor(color_key) (experiments/harness/plot_style.h), the label when empty, so a
+  // method has the same colour in every figure of every chapter.
+  std::string color_key;
+  int dash = 0;  // index of the secondary variable's value: dash type and point type (0 = solid)
+  // Small multiples: the panel (e.g. "scale 10 mr, noise 0.1 mr") this series is drawn in. A plot
+  // whose series name panels is a grid of panels in first-appearance order with one shared legend
+  // below them (each label listed once); "" = the single panel of an ordinary plot.
+  std::string panel;
+  double line_width = 2.0;
+  bool in_key = true;  // listed in the legend
 };
 struct Plot {
   std::string name;   // file stem, e.g. "figure_5_5_relative_repeatability"
@@ -113,6 +133,35 @@ struct Plot {
   bool logx = false, logy = false;
   std::vector<PlotSeries> series;
   std::vector<std::string> xtics;  // optional categorical x labels (x = 0, 1, 2, ...)
+  // Fixed axis ranges (NaN = autoscale with a small margin), e.g. [0, 1] for precision, recall
+  // and repeatability so that no axis runs past the meaningful range.
+  double xmin = std::numeric_limits<double>::quiet_NaN(), xmax = xmin, ymin = xmin, ymax = xmin;
+  int panel_columns = 0;  // small multiples: panels per row (0 = ceil(sqrt(panels)))
+  // Legend of a single-panel plot: "outside" (right of the plot, never over data; default),
+  // "below" (under the plot, several columns; for long lists) or "inside" (top left).
+  std::string key = "outside";
+  int width = 1000, height = 640;  // image size in pixels (multi-panel plots size themselves)
+  // Several "boxes" series on a categorical axis: side by side in each category's slot (true), or
+  // each series' bars at its own x (false: series that fill different categories, e.g. ours and
+  // the thesis's).
+  bool group_bars = true;
+};
+
+// A quantitative claim of the thesis that a run checks, as the report's summary shows it first.
+// Every chapter states its claims this way (AggregateOutput::claims); the run index
+// (results/index.html) counts their verdicts.
+enum class Verdict { kHolds, kDoesNotHold, kNotChecked };
+const char* VerdictName(Verdict v);  // "holds", "does not hold", "not checked"
+struct Claim {
+  std::string section;  // thesis section (and figure/table) it is stated in, e.g. "5.1.4.2, Fig. 5.12"
+  std::string claim;    // the claim in the thesis's words, e.g. "The best results are obtained with SI"
+  std::string thesis;   // the thesis's number or statement of the quantity ("" when it gives none)
+  std::string ours;     // our number(s), e.g. "mean AUC SI 0.412, SBP 0.233, ..."
+  Verdict verdict = Verdict::kNotChecked;
+  // Why: the test applied ("similar = within 0.1"), why it was not checked (data sanity failed,
+  // not in this sweep), caveats (simulated data).
+  std::string why;
+  std::string link;  // name of the table or plot the numbers come from ("" when none)
 };
 
 // One job's outcome as aggregation sees it.
@@ -128,7 +177,12 @@ struct JobOutcome {
 struct AggregateOutput {
   std::vector<Table> tables;
   std::vector<Plot> plots;
-  // Markdown paragraphs for the report (e.g. which thesis claims hold on our data).
+  // The thesis's quantitative claims this run checks, with verdicts (the report's first table).
+  std::vector<Claim> claims;
+  // Data-sanity and other warnings a reader must see before any number (Markdown paragraphs),
+  // shown right after the claims.
+  std::vector<std::string> warnings;
+  // Further Markdown paragraphs for the report (observations that are not thesis claims).
   std::vector<std::string> findings;
 };
 

@@ -9,6 +9,7 @@
 #include "core/util/error.h"
 #include "core/util/fs.h"
 #include "experiments/harness/outputs.h"
+#include "experiments/harness/plot_style.h"
 #include "experiments/harness/report.h"
 
 using namespace hribench;
@@ -249,6 +250,63 @@ TEST_CASE("WritePlot renders PNG and SVG deterministically") {
   fs::remove_all(d2);
 }
 
+TEST_CASE("One colour per method in every figure, one line type per secondary variable") {
+  // The same method gets the same colour whatever the label adds, and different methods differ.
+  CHECK(MethodColor("SBP") == MethodColor("SBP noise 0.1"));
+  CHECK(MethodColor("SBP") == MethodColor("sbp"));
+  CHECK(MethodColor("SI") == MethodColor("SI s10 n0.3"));
+  CHECK(MethodColor("SI") != MethodColor("SHOT"));
+  CHECK(MethodColor("SBP") != MethodColor("SBP (RF)"));
+  const std::vector<std::string> methods = {"SBP", "SHOT", "FPFH", "SI", "ISS", "Harris3D"};
+  for (size_t a = 0; a < methods.size(); ++a)
+    for (size_t b = a + 1; b < methods.size(); ++b)
+      CHECK(MethodColor(methods[a]) != MethodColor(methods[b]));
+  CHECK(MethodColor("some new method") == MethodColor("some new method"));  // stable fallback
+  CHECK(SecondaryDashType(0) == 1);
+  CHECK(SecondaryDashType(1) != SecondaryDashType(0));
+
+  Plot p = SamplePlot();
+  p.series[0].color_key = "SBP";
+  p.series[0].dash = 1;
+  p.ymin = 0;
+  p.ymax = 1;
+  const std::string gp = PlotToGnuplotScript(p);
+  CHECK(gp.find("lc rgb '" + MethodColor("SBP") + "'") != std::string::npos);
+  CHECK(gp.find(StrCat("dt ", SecondaryDashType(1))) != std::string::npos);
+  CHECK(gp.find("set yrange [0:1]") != std::string::npos);
+  CHECK(gp.find("set key outside") != std::string::npos);  // legends never cover data
+}
+
+TEST_CASE("Small multiples: one panel per value, one shared legend, fixed axes") {
+  const std::string d = TempDir("pm");
+  Plot p;
+  p.name = "figure_pr";
+  p.title = "precision-recall";
+  p.xlabel = "1 - precision";
+  p.ylabel = "recall";
+  p.xmin = p.ymin = 0;
+  p.xmax = p.ymax = 1;
+  p.panel_columns = 2;
+  for (const char* panel : {"noise 0.1, scale 10", "noise 0.1, scale 20", "noise 0.3, scale 10"})
+    for (const char* m : {"SBP", "SI"}) {
+      PlotSeries s{m, {0, 0.5, 1}, {0, 0.4, 0.9}, {}, "lines"};
+      s.panel = panel;
+      p.series.push_back(s);
+    }
+  WritePlot(p, d);
+  const std::string gp = ReadFile(d + "/figure_pr.gp");
+  CHECK(gp.find("set multiplot") != std::string::npos);
+  CHECK(gp.find("set title 'noise 0.3, scale 10'") != std::string::npos);
+  CHECK(gp.find("set xrange [0:1]") != std::string::npos);
+  // Each method once in the shared legend (per image: PNG and SVG).
+  size_t keys = 0;
+  for (size_t pos = 0; (pos = gp.find("keyentry", pos)) != std::string::npos; ++pos) ++keys;
+  CHECK(keys == 4);
+  CHECK(ReadFile(d + "/figure_pr.png").compare(0, 4, "\x89PNG") == 0);
+  CHECK(ReadFile(d + "/figure_pr.svg").find("</svg>") != std::string::npos);
+  fs::remove_all(d);
+}
+
 TEST_CASE("WritePlot rejects bad input and reports gnuplot errors") {
   const std::string d = TempDir("p3");
   Plot p = SamplePlot();
@@ -326,5 +384,53 @@ TEST_CASE("Report shows our tables beside the thesis's") {
   CHECK(html.find("http") == std::string::npos);  // no external assets
   WriteReport(in, d);
   CHECK(ReadFile(d + "/report.html") == html);
+  fs::remove_all(d);
+}
+
+TEST_CASE("Report starts with the claims, then warnings and failed jobs; provenance last") {
+  const std::string d = TempDir("rc");
+  ReportInput in;
+  in.title = "Chapter 5";
+  in.experiment = "chapter5";
+  in.tables.push_back(SampleTable());
+  in.plots.push_back(SamplePlot());
+  Claim c;
+  c.section = "5.1.4.2, Fig. 5.12";
+  c.claim = "The best results are obtained with SI";
+  c.thesis = "figure only";
+  c.ours = "mean AUC SI 0.4 <best>";
+  c.verdict = Verdict::kDoesNotHold;
+  c.why = "best: SBP";
+  c.link = "figure_test";
+  in.claims = {c};
+  c.claim = "SBP is 16 times smaller";
+  c.verdict = Verdict::kNotChecked;
+  in.claims.push_back(c);
+  in.warnings = {"**WARNING: data sanity failed on Retrieval**"};
+  in.failed_jobs = {"abc: boom"};
+  in.provenance = {{"git_commit", "abc123"}};
+  in.config_text = "experiment: chapter5\n";
+  WriteReport(in, d);
+  const std::string html = ReadFile(d + "/report.html");
+  const size_t claims = html.find("The best results are obtained with SI");
+  CHECK(claims != std::string::npos);
+  CHECK(html.find("mean AUC SI 0.4 &lt;best&gt;") != std::string::npos);
+  CHECK(html.find("does not hold") != std::string::npos);
+  CHECK(html.find("href=\"#figure_test\">figure_test</a>") != std::string::npos);
+  CHECK(html.find("<figure id=\"figure_test\">") != std::string::npos);
+  CHECK(html.find("0 hold, 1 do not hold, 1 not checked (of 2 claims).") != std::string::npos);
+  CHECK(claims < html.find("WARNING: data sanity failed"));
+  CHECK(html.find("WARNING: data sanity failed") < html.find("abc: boom"));
+  CHECK(html.find("abc: boom") < html.find("id=\"figures\""));
+  CHECK(html.find("id=\"tables\"") < html.find("id=\"provenance\""));
+  CHECK(html.find("id=\"provenance\"") < html.find("id=\"config\""));
+  const auto j = nlohmann::json::parse(ReadFile(d + "/claims.json"));
+  REQUIRE(j["claims"].size() == 2);
+  CHECK(j["claims"][0]["verdict"] == "does not hold");
+  CHECK(j["claims"][1]["verdict"] == "not checked");
+  CHECK(j["failed_jobs"] == 1);
+  const std::string md = ReadFile(d + "/report.md");
+  CHECK(md.find("## Thesis claims checked by this run") < md.find("## Figures"));
+  CHECK(md.find("**does not hold**") != std::string::npos);
   fs::remove_all(d);
 }

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <regex>
+#include <set>
 
 #include "core/util/error.h"
 #include "core/util/fs.h"
@@ -158,10 +159,67 @@ tbody tr:nth-child(even){background:#fafafa}
 .notes{color:#555;font-size:.9em}
 pre{background:#f4f4f4;padding:.8em;overflow-x:auto}
 figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ddd}
+.lead{margin-top:0}
+.wide{overflow-x:auto}
+table.claims{width:100%;font-size:.88em}table.claims td{overflow-wrap:anywhere}
+table.claims td:nth-child(1){white-space:nowrap}table.claims td:nth-child(2){min-width:14em}
+.v{display:inline-block;padding:.05em .5em;border-radius:.8em;font-weight:bold;white-space:nowrap}
+.v.holds{background:#d4f4dd;color:#146c2e}.v.fails{background:#fde2e1;color:#a51d2d}
+.v.unchecked{background:#eee;color:#555}
+nav.toc{margin:1.5em 0;padding:.4em .8em;background:#f4f6fa;border:1px solid #dde}
+figure img{height:auto}
 dl.prov{display:grid;grid-template-columns:max-content auto;gap:.2em 1em}dl.prov dt{font-weight:bold}dl.prov dd{margin:0}
 )";
 
+const char* VerdictClass(Verdict v) {
+  switch (v) {
+    case Verdict::kHolds: return "holds";
+    case Verdict::kDoesNotHold: return "fails";
+    case Verdict::kNotChecked: return "unchecked";
+  }
+  return "unchecked";
+}
+
+// "2 hold, 1 does not hold, 3 not checked (of 6 claims)."
+std::string VerdictCounts(const std::vector<Claim>& claims) {
+  if (claims.empty()) return "This run checks no quantitative claim of the thesis.";
+  size_t n[3] = {0, 0, 0};
+  for (const auto& c : claims) ++n[static_cast<int>(c.verdict)];
+  return std::to_string(n[0]) + " hold, " + std::to_string(n[1]) + " do not hold, " +
+         std::to_string(n[2]) + " not checked (of " + std::to_string(claims.size()) + " claims).";
+}
+
+// Markdown table cell: no pipes or newlines.
+std::string MdCell(const std::string& s) {
+  std::string out;
+  for (char c : MdText(s)) {
+    if (c == '|') out += "\\|";
+    else out += c;
+  }
+  return out;
+}
+
+// "figure_5_12_precision_recall_random_views" -> "Fig. 5.12", "table_5_1_best_selection" ->
+// "Table 5.1"; other names unchanged.
+std::string ShortLink(const std::string& name) {
+  std::smatch m;
+  static const std::regex re("^(figure|table)_(\\d+)_(\\d+)_.*");
+  if (std::regex_match(name, m, re))
+    return std::string(m[1].str() == "figure" ? "Fig. " : "Table ") + m[2].str() + "." +
+           m[3].str();
+  return name;
+}
+
 }  // namespace
+
+const char* VerdictName(Verdict v) {
+  switch (v) {
+    case Verdict::kHolds: return "holds";
+    case Verdict::kDoesNotHold: return "does not hold";
+    case Verdict::kNotChecked: return "not checked";
+  }
+  return "not checked";
+}
 
 std::string HtmlEscape(const std::string& s) {
   std::string out;
@@ -183,10 +241,32 @@ std::string ReportMarkdown(const ReportInput& in) {
   std::string m = "# " + MdText(in.title.empty() ? in.experiment : in.title) + "\n\n";
   m += "Experiment `" + in.experiment + "`";
   if (!in.description.empty()) m += ": " + MdText(in.description);
-  m += "\n\n## Provenance\n\n";
-  const auto prov = ProvenanceSummary(in.provenance);
-  if (prov.empty()) m += "No provenance recorded.\n";
-  for (const auto& [k, v] : prov) m += "- **" + k + "**: " + MdText(v) + "\n";
+  m += "\n\n## Thesis claims checked by this run\n\n" + VerdictCounts(in.claims) + "\n\n";
+  if (!in.claims.empty()) {
+    m += "| section | claim (thesis) | thesis | ours | verdict | why | source |\n";
+    m += "|---|---|---|---|---|---|---|\n";
+    for (const auto& c : in.claims)
+      m += "| " + MdCell(c.section) + " | " + MdCell(c.claim) + " | " + MdCell(c.thesis) + " | " +
+           MdCell(c.ours) + " | **" + VerdictName(c.verdict) + "** | " + MdCell(c.why) + " | " +
+           (c.link.empty() ? std::string() : "`" + MdCell(c.link) + "`") + " |\n";
+  }
+
+  m += "\n## Warnings\n\n";
+  if (in.warnings.empty()) m += "None.\n";
+  for (const auto& w : in.warnings) m += "> " + MdText(w) + "\n\n";
+
+  m += "\n## Failed jobs\n\n";
+  if (in.failed_jobs.empty()) m += "None.\n";
+  for (const auto& f : in.failed_jobs) m += "- " + MdText(f) + "\n";
+
+  m += "\n## Figures\n";
+  if (in.plots.empty()) m += "\nThis run produced no plots.\n";
+  for (const auto& p : in.plots) {
+    const std::string title = MdText(p.title.empty() ? p.name : p.title);
+    m += "\n### " + title + "\n\n![" + title + "](plots/" + p.name + ".png)\n\n";
+    m += "[SVG](plots/" + p.name + ".svg), data `plots/" + p.name + ".dat`, script `plots/" + p.name +
+         ".gp`\n";
+  }
 
   m += "\n## Tables\n";
   if (in.tables.empty()) m += "\nThis run produced no tables.\n";
@@ -202,22 +282,14 @@ std::string ReportMarkdown(const ReportInput& in) {
     }
   }
 
-  m += "\n## Plots\n";
-  if (in.plots.empty()) m += "\nThis run produced no plots.\n";
-  for (const auto& p : in.plots) {
-    const std::string title = MdText(p.title.empty() ? p.name : p.title);
-    m += "\n### " + title + "\n\n![" + title + "](plots/" + p.name + ".png)\n\n";
-    m += "[SVG](plots/" + p.name + ".svg), data `plots/" + p.name + ".dat`, script `plots/" + p.name +
-         ".gp`\n";
-  }
-
-  m += "\n## Findings\n\n";
-  if (in.findings.empty()) m += "No findings recorded.\n";
+  m += "\n## Other findings\n\n";
+  if (in.findings.empty()) m += "None.\n";
   for (const auto& f : in.findings) m += f + "\n\n";
 
-  m += "\n## Failed jobs\n\n";
-  if (in.failed_jobs.empty()) m += "None.\n";
-  for (const auto& f : in.failed_jobs) m += "- " + MdText(f) + "\n";
+  m += "\n## Provenance\n\n";
+  const auto prov = ProvenanceSummary(in.provenance);
+  if (prov.empty()) m += "No provenance recorded.\n";
+  for (const auto& [k, v] : prov) m += "- **" + k + "**: " + MdText(v) + "\n";
 
   const std::string fence = Fence(in.config_text);
   m += "\n## Resolved configuration\n\n" + fence + "yaml\n" + in.config_text;
@@ -234,27 +306,74 @@ std::string ReportMarkdown(const ReportInput& in) {
 std::string ReportHtml(const ReportInput& in) {
   const std::string title = in.title.empty() ? in.experiment : in.title;
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   h += "<title>" + HtmlEscape(title) + "</title>\n<style>\n" + kCss + "</style>\n</head>\n<body>\n";
   h += "<h1>" + HtmlEscape(title) + "</h1>\n";
-  h += "<p>Experiment <code>" + HtmlEscape(in.experiment) + "</code>";
+  h += "<p class=\"lead\">Experiment <code>" + HtmlEscape(in.experiment) + "</code>";
   if (!in.description.empty()) h += ": " + HtmlEscape(in.description);
+  const auto prov = ProvenanceSummary(in.provenance);
+  std::string brief;
+  for (const auto& [k, v] : prov)
+    if (k == "commit" || k == "started" || k == "config")
+      brief += (brief.empty() ? "" : " &middot; ") + HtmlEscape(k) + " " + HtmlEscape(v);
+  if (!brief.empty()) h += "<br><span class=\"notes\">" + brief + "</span>";
   h += "</p>\n";
 
-  h += "<h2>Provenance</h2>\n";
-  const auto prov = ProvenanceSummary(in.provenance);
-  if (prov.empty()) {
-    h += "<p>No provenance recorded.</p>\n";
-  } else {
-    h += "<dl class=\"prov\">\n";
-    for (const auto& [k, v] : prov)
-      h += "<dt>" + HtmlEscape(k) + "</dt><dd>" + HtmlEscape(v) + "</dd>\n";
-    h += "</dl>\n";
+  h += "<h2 id=\"claims\">Thesis claims checked by this run</h2>\n";
+  h += "<p>" + HtmlEscape(VerdictCounts(in.claims)) + "</p>\n";
+  if (!in.claims.empty()) {
+    h += "<div class=\"wide\"><table class=\"claims\">\n<thead><tr><th>section</th><th>claim "
+         "(thesis's words)</th><th>thesis</th><th>ours</th><th>verdict</th><th>why</th>"
+         "<th>source</th></tr></thead>\n<tbody>\n";
+    for (const auto& c : in.claims) {
+      h += "<tr><td>" + HtmlEscape(c.section) + "</td><td>" + HtmlEscape(c.claim) + "</td><td>" +
+           HtmlEscape(c.thesis) + "</td><td>" + HtmlEscape(c.ours) + "</td><td><span class=\"v " +
+           VerdictClass(c.verdict) + "\">" + VerdictName(c.verdict) + "</span></td><td>" +
+           HtmlEscape(c.why) + "</td><td>";
+      if (!c.link.empty())
+        h += "<a href=\"#" + HtmlEscape(c.link) + "\">" + HtmlEscape(ShortLink(c.link)) + "</a>";
+      h += "</td></tr>\n";
+    }
+    h += "</tbody>\n</table></div>\n";
   }
 
-  h += "<h2>Tables</h2>\n";
+  h += "<h2 id=\"warnings\">Warnings</h2>\n";
+  if (in.warnings.empty()) h += "<p>None.</p>\n";
+  for (const auto& w : in.warnings) h += "<div class=\"error\">" + HtmlParagraph(w) + "</div>\n";
+
+  h += "<h2 id=\"failed\">Failed jobs</h2>\n";
+  if (in.failed_jobs.empty()) {
+    h += "<p>None.</p>\n";
+  } else {
+    h += "<ul class=\"error\">\n";
+    for (const auto& f : in.failed_jobs) h += "<li>" + HtmlEscape(f) + "</li>\n";
+    h += "</ul>\n";
+  }
+
+  h += "<nav class=\"toc\"><strong>Contents:</strong> <a href=\"#figures\">Figures (" +
+       std::to_string(in.plots.size()) + ")</a> &middot; <a href=\"#tables\">Tables (" +
+       std::to_string(in.tables.size()) +
+       ")</a> &middot; <a href=\"#findings\">Other findings</a> &middot; <a "
+       "href=\"#provenance\">Provenance</a> &middot; <a href=\"#config\">Configuration</a></nav>\n";
+
+  h += "<h2 id=\"figures\">Figures</h2>\n";
+  if (in.plots.empty()) h += "<p>This run produced no plots.</p>\n";
+  for (const auto& p : in.plots) {
+    const std::string pt = HtmlEscape(p.title.empty() ? p.name : p.title);
+    const std::string stem = "plots/" + HtmlEscape(p.name);
+    h += "<figure id=\"" + HtmlEscape(p.name) + "\">\n<img src=\"" + stem + ".png\" alt=\"" + pt +
+         "\">\n<figcaption>" + pt + " (<a href=\"" + stem + ".svg\">SVG</a>, <a href=\"" + stem +
+         ".dat\">data</a>, <a href=\"" + stem + ".gp\">gnuplot script</a>)</figcaption>\n</figure>\n";
+  }
+
+  h += "<h2 id=\"tables\">Tables</h2>\n";
   if (in.tables.empty()) h += "<p>This run produced no tables.</p>\n";
+  std::set<std::string> plot_names;
+  for (const auto& p : in.plots) plot_names.insert(p.name);
   for (const auto& t : in.tables) {
-    h += "<h3 id=\"" + HtmlEscape(t.name) + "\">" + HtmlEscape(t.title.empty() ? t.name : t.title) +
+    // A table that has a plot of the same name (its data) gets its own anchor; links go to the plot.
+    const std::string id = plot_names.count(t.name) ? "table-" + t.name : t.name;
+    h += "<h3 id=\"" + HtmlEscape(id) + "\">" + HtmlEscape(t.title.empty() ? t.name : t.title) +
          "</h3>\n";
     h += "<p class=\"notes\">File: <a href=\"tables/" + HtmlEscape(t.name) + ".csv\">tables/" +
          HtmlEscape(t.name) + ".csv</a></p>\n";
@@ -273,39 +392,51 @@ std::string ReportHtml(const ReportInput& in) {
     h += "</div>\n";
   }
 
-  h += "<h2>Plots</h2>\n";
-  if (in.plots.empty()) h += "<p>This run produced no plots.</p>\n";
-  for (const auto& p : in.plots) {
-    const std::string pt = HtmlEscape(p.title.empty() ? p.name : p.title);
-    const std::string stem = "plots/" + HtmlEscape(p.name);
-    h += "<figure>\n<img src=\"" + stem + ".png\" alt=\"" + pt + "\">\n<figcaption>" + pt +
-         " (<a href=\"" + stem + ".svg\">SVG</a>, <a href=\"" + stem + ".dat\">data</a>, <a href=\"" +
-         stem + ".gp\">gnuplot script</a>)</figcaption>\n</figure>\n";
-  }
-
-  h += "<h2>Findings</h2>\n";
-  if (in.findings.empty()) h += "<p>No findings recorded.</p>\n";
+  h += "<h2 id=\"findings\">Other findings</h2>\n";
+  if (in.findings.empty()) h += "<p>None.</p>\n";
   for (const auto& f : in.findings) h += HtmlParagraph(f);
 
-  h += "<h2>Failed jobs</h2>\n";
-  if (in.failed_jobs.empty()) {
-    h += "<p>None.</p>\n";
+  h += "<h2 id=\"provenance\">Provenance</h2>\n";
+  if (prov.empty()) {
+    h += "<p>No provenance recorded.</p>\n";
   } else {
-    h += "<ul class=\"error\">\n";
-    for (const auto& f : in.failed_jobs) h += "<li>" + HtmlEscape(f) + "</li>\n";
-    h += "</ul>\n";
+    h += "<dl class=\"prov\">\n";
+    for (const auto& [k, v] : prov)
+      h += "<dt>" + HtmlEscape(k) + "</dt><dd>" + HtmlEscape(v) + "</dd>\n";
+    h += "</dl>\n";
   }
 
-  h += "<h2>Resolved configuration</h2>\n<pre>" + HtmlEscape(in.config_text) + "</pre>\n";
+  h += "<h2 id=\"config\">Resolved configuration</h2>\n<pre>" + HtmlEscape(in.config_text) +
+       "</pre>\n";
   if (!in.provenance.is_null())
     h += "<details><summary>Provenance record</summary>\n<pre>" +
-         HtmlEscape(ProvenanceDump(in.provenance)) +
-         "</pre>\n</details>\n";
+         HtmlEscape(ProvenanceDump(in.provenance)) + "</pre>\n</details>\n";
   h += "</body>\n</html>\n";
   return h;
 }
 
+nlohmann::json ClaimsJson(const ReportInput& in) {
+  nlohmann::json j;
+  j["title"] = in.title.empty() ? in.experiment : in.title;
+  j["experiment"] = in.experiment;
+  j["claims"] = nlohmann::json::array();
+  for (const auto& c : in.claims)
+    j["claims"].push_back({{"section", c.section},
+                           {"claim", c.claim},
+                           {"thesis", c.thesis},
+                           {"ours", c.ours},
+                           {"verdict", VerdictName(c.verdict)},
+                           {"why", c.why},
+                           {"link", c.link}});
+  j["warnings"] = in.warnings;
+  j["failed_jobs"] = in.failed_jobs.size();
+  return j;
+}
+
 void WriteReport(const ReportInput& in, const std::string& run_dir) {
+  WriteFileAtomic(run_dir + "/claims.json",
+                  ClaimsJson(in).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
+                      "\n");
   WriteFileAtomic(run_dir + "/report.md", ReportMarkdown(in));
   WriteFileAtomic(run_dir + "/report.html", ReportHtml(in));
 }

@@ -1,6 +1,7 @@
-// The run report: one Markdown and one self-contained HTML file per run folder that show every
-// table of the run beside the thesis table it reproduces, the plots, the findings, failed jobs,
-// provenance and the resolved configuration.
+// The run report: one Markdown and one self-contained HTML file per run folder. A reader sees, in
+// this order: the thesis claims the run checks with their verdicts (one table), the data-sanity
+// warnings, the failed jobs, the figures, every table beside the thesis table it reproduces, the
+// other findings, and last the provenance and the resolved configuration.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -19,6 +20,8 @@ struct ReportInput {
   std::string config_text;  // the resolved YAML, shown verbatim
   std::vector<Table> tables;
   std::vector<Plot> plots;  // already written to run_dir/plots/ (WritePlot)
+  std::vector<Claim> claims;          // AggregateOutput::claims (the summary table)
+  std::vector<std::string> warnings;  // AggregateOutput::warnings (Markdown paragraphs)
   std::vector<std::string> findings;  // Markdown paragraphs (shown as preformatted-free text in HTML)
   // Folder of the thesis's tables (results/reference/thesis); a table whose thesis_reference is
   // "table_5_1_best_selection" is shown beside <reference_dir>/table_5_1_best_selection.csv.
@@ -33,7 +36,9 @@ struct ReportInput {
   std::vector<std::string> failed_jobs;  // "hash: message (log path)"
 };
 
-// Writes run_dir/report.md and run_dir/report.html (atomically; creates run_dir).
+// Writes run_dir/report.md, run_dir/report.html and run_dir/claims.json (atomically; creates
+// run_dir). claims.json = {"title", "claims": [{"section","claim","thesis","ours","verdict","why",
+// "link"}], "warnings": [...], "failed_jobs": N}: what the run index (index.h) reads.
 //  - Tables are referenced as tables/<name>.csv and plots as plots/<name>.png (and .svg), relative
 //    to run_dir, where the runner writes them with WriteTable / WritePlot.
 //  - For each table with a thesis_reference: "hribench (this run)" and "Thesis (reference)" side by
@@ -48,6 +53,7 @@ void WriteReport(const ReportInput& in, const std::string& run_dir);
 // The two documents as strings (used by WriteReport; exposed for tests and `hribench report`).
 std::string ReportMarkdown(const ReportInput& in);
 std::string ReportHtml(const ReportInput& in);
+nlohmann::json ClaimsJson(const ReportInput& in);
 
 // Escapes & < > " ' for HTML text and attribute values.
 std::string HtmlEscape(const std::string& s);

@@ -24,6 +24,7 @@
 #include "core/util/timer.h"
 #include "experiments/harness/inputs.h"
 #include "experiments/harness/outputs.h"
+#include "experiments/harness/index.h"
 #include "experiments/harness/report.h"
 
 namespace hribench::exp {
@@ -894,6 +895,8 @@ AggregateInfo AggregateRun(const Plan& plan, const std::string& cache_dir,
     in.config_text = plan.resolved_yaml;
     in.tables = agg.tables;
     in.plots = plan.outputs.plots ? agg.plots : std::vector<Plot>{};
+    in.claims = agg.claims;
+    in.warnings = agg.warnings;
     in.findings = agg.findings;
     in.reference_dir = std::string(HRIBENCH_SOURCE_DIR) + "/results/reference/thesis";
     in.provenance = provenance;
@@ -1156,11 +1159,13 @@ int RunLocal(const RunOptions& options) {
       WriteFileAtomic(run_dir + "/provenance.json", prov.dump(2) + "\n");
     } catch (const std::exception&) {
     }
+    UpdateRunIndexFor(run_dir);
     return 1;
   }
   prov["end"] = IsoTime(std::chrono::system_clock::now());
   prov["wall_seconds"] = wall.Seconds();
   WriteFileAtomic(run_dir + "/provenance.json", prov.dump(2) + "\n");
+  UpdateRunIndexFor(run_dir);  // results/index.html
 
   if (!options.quiet) {
     std::fprintf(stderr,

@@ -22,6 +22,7 @@
 #include "core/util/error.h"
 #include "core/util/fs.h"
 #include "core/util/hash.h"
+#include "experiments/harness/index.h"
 
 namespace hribench::exp {
 
@@ -634,6 +635,7 @@ int RunSlurmAggregate(const std::string& manifest_path) {
                   {"with_result", plan.jobs.size() - agg.missing},
                   {"missing", agg.missing}};
   WriteFileAtomic(m.run_dir + "/provenance.json", prov.dump(2) + "\n");
+  UpdateRunIndexFor(m.run_dir);  // results/index.html
   const char* id = std::getenv("SLURM_JOB_ID");
   const nlohmann::json done = {{"slurm_job_id", id ? id : "local"},
                                {"at", IsoNow()},

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <cmath>
 #include <map>
 #include <thread>
 
@@ -142,6 +143,23 @@ class ToyExperiment : public Experiment {
     out.tables.push_back(std::move(t));
     out.plots.push_back(std::move(p));
     out.findings.push_back(StrCat("The toy sweep has ", jobs.size(), " jobs."));
+    // A claim as every chapter states them (the report's first table).
+    Claim c;
+    c.section = "runner self-test";
+    c.claim = "value = x^2 * y for every job";
+    c.thesis = "x^2 * y";
+    size_t ok = 0, exact = 0;
+    for (const auto& j : jobs) {
+      if (!j.ok) continue;
+      ++ok;
+      const double x = static_cast<double>(j.params.at("params.x").as_int());
+      exact += std::abs(j.result.at("value").get<double>() - x * x * j.params.at("params.y").as_real()) < 1e-9;
+    }
+    c.ours = StrCat(exact, " of ", ok, " finished jobs");
+    c.verdict = ok == 0 ? Verdict::kNotChecked : exact == ok ? Verdict::kHolds : Verdict::kDoesNotHold;
+    c.why = ok == 0 ? "no job finished" : "|value - x^2 y| < 1e-9";
+    c.link = "toy_results";
+    out.claims.push_back(c);
     return out;
   }
 };
