@@ -1074,7 +1074,7 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
   auto sanity_gate = [&](const std::vector<const json*>& rs, std::string* caveat) {
     std::set<std::string> ds_names;
     for (const auto* r : rs) ds_names.insert((*r)["dataset"].get<std::string>());
-    std::string gate;
+    std::string gate, flagged;
     for (const auto& d : ds_names) {
       const auto it = sanity_by_dataset.find(d);
       if (it == sanity_by_dataset.end() || it->second.first == 0) continue;
@@ -1084,9 +1084,10 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
           StrCat(d, ": ", it->second.first, " of ", it->second.second, " instances flagged");
       if (frac >= kSanityGate)
         gate += (gate.empty() ? "" : "; ") + what;
-      else if (caveat)
-        *caveat += StrCat(" (caveat: data sanity, ", what, ")");
+      else
+        flagged += (flagged.empty() ? "" : ", ") + what;
     }
+    if (caveat && !flagged.empty()) *caveat += "; caveat: data sanity, " + flagged;
     return gate.empty() ? gate : "not checked: data sanity failed (" + gate + ")";
   };
 

@@ -1,5 +1,6 @@
 #include "experiments/harness/report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <regex>
 #include <set>
@@ -145,8 +146,8 @@ std::string HtmlParagraph(const std::string& md) {
   return "<p>" + s + "</p>\n";
 }
 
-const char* kCss = R"(body{font-family:"DejaVu Sans",Helvetica,Arial,sans-serif;margin:2em auto;max-width:1400px;padding:0 1em;color:#222;line-height:1.4}
-h1{border-bottom:2px solid #444}h2{border-bottom:1px solid #bbb;margin-top:2em}
+const char* kCss = R"(body{font-family:"DejaVu Sans",Helvetica,Arial,sans-serif;margin:1em auto;max-width:1400px;padding:0 1em;color:#222;line-height:1.4}
+h1{border-bottom:2px solid #444;margin:.2em 0 .3em;font-size:1.7em}h2{border-bottom:1px solid #bbb;margin-top:1.6em}h2#claims{margin-top:.6em}
 table{border-collapse:collapse;margin:.5em 0;font-size:.9em}
 th,td{border:1px solid #ccc;padding:.25em .6em;vertical-align:top}
 th{background:#eee}td.num{text-align:right;font-variant-numeric:tabular-nums}
@@ -161,8 +162,10 @@ pre{background:#f4f4f4;padding:.8em;overflow-x:auto}
 figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ddd}
 .lead{margin-top:0}
 .wide{overflow-x:auto}
-table.claims{width:100%;font-size:.88em}table.claims td{overflow-wrap:anywhere}
-table.claims td:nth-child(1){white-space:nowrap}table.claims td:nth-child(2){min-width:14em}
+table.claims{width:100%;font-size:.84em;line-height:1.3}table.claims td{overflow-wrap:break-word}
+table.claims td:nth-child(1){white-space:nowrap}table.claims td:nth-child(2){width:30%}
+table.claims td:nth-child(3){width:15%}table.claims td:nth-child(4){width:25%}
+.sec{color:#666;font-size:.92em}
 .v{display:inline-block;padding:.05em .5em;border-radius:.8em;font-weight:bold;white-space:nowrap}
 .v.holds{background:#d4f4dd;color:#146c2e}.v.fails{background:#fde2e1;color:#a51d2d}
 .v.unchecked{background:#eee;color:#555}
@@ -207,6 +210,12 @@ std::string ShortLink(const std::string& name) {
   if (std::regex_match(name, m, re))
     return std::string(m[1].str() == "figure" ? "Fig. " : "Table ") + m[2].str() + "." +
            m[3].str();
+  static const std::regex plain("^(figure|table)_(\\d+)_(.*)$");
+  if (std::regex_match(name, m, plain)) {
+    std::string words = m[3].str();
+    std::replace(words.begin(), words.end(), '_', ' ');
+    return std::string(m[1].str() == "figure" ? "figure: " : "table: ") + words;
+  }
   return name;
 }
 
@@ -315,23 +324,26 @@ std::string ReportHtml(const ReportInput& in) {
   std::string brief;
   for (const auto& [k, v] : prov)
     if (k == "commit" || k == "started" || k == "config")
-      brief += (brief.empty() ? "" : " &middot; ") + HtmlEscape(k) + " " + HtmlEscape(v);
+      brief += (brief.empty() ? "" : " &middot; ") + HtmlEscape(k) + " " +
+               HtmlEscape(k == "commit" ? v.substr(0, 10) : v);
   if (!brief.empty()) h += "<br><span class=\"notes\">" + brief + "</span>";
   h += "</p>\n";
 
   h += "<h2 id=\"claims\">Thesis claims checked by this run</h2>\n";
   h += "<p>" + HtmlEscape(VerdictCounts(in.claims)) + "</p>\n";
   if (!in.claims.empty()) {
-    h += "<div class=\"wide\"><table class=\"claims\">\n<thead><tr><th>section</th><th>claim "
-         "(thesis's words)</th><th>thesis</th><th>ours</th><th>verdict</th><th>why</th>"
-         "<th>source</th></tr></thead>\n<tbody>\n";
+    h += "<div class=\"wide\"><table class=\"claims\">\n<thead><tr><th>verdict</th><th>claim "
+         "(thesis's words, section)</th><th>thesis</th><th>ours</th><th>why, source</th></tr>"
+         "</thead>\n<tbody>\n";
     for (const auto& c : in.claims) {
-      h += "<tr><td>" + HtmlEscape(c.section) + "</td><td>" + HtmlEscape(c.claim) + "</td><td>" +
-           HtmlEscape(c.thesis) + "</td><td>" + HtmlEscape(c.ours) + "</td><td><span class=\"v " +
-           VerdictClass(c.verdict) + "\">" + VerdictName(c.verdict) + "</span></td><td>" +
-           HtmlEscape(c.why) + "</td><td>";
+      h += "<tr><td><span class=\"v " + std::string(VerdictClass(c.verdict)) + "\">" +
+           VerdictName(c.verdict) + "</span></td><td>" + HtmlEscape(c.claim) +
+           "<br><span class=\"sec\">" + HtmlEscape(c.section) + "</span></td><td>" +
+           HtmlEscape(c.thesis) + "</td><td>" + HtmlEscape(c.ours) + "</td><td>" +
+           HtmlEscape(c.why);
       if (!c.link.empty())
-        h += "<a href=\"#" + HtmlEscape(c.link) + "\">" + HtmlEscape(ShortLink(c.link)) + "</a>";
+        h += " <span class=\"sec\">(<a href=\"#" + HtmlEscape(c.link) + "\">" +
+             HtmlEscape(ShortLink(c.link)) + "</a>)</span>";
       h += "</td></tr>\n";
     }
     h += "</tbody>\n</table></div>\n";
