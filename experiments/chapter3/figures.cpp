@@ -212,8 +212,11 @@ void Figure38(AggregateOutput* out, const std::string& reference_dir) {
   for (size_t r = 0; r < t->rows.size(); ++r) {
     const std::string kind = Text(*t, r, ck), g = group(kind);
     const double x = static_cast<double>(r);
-    ps.xtics.push_back(pretty(kind) + " " + Text(*t, r, cd) + " (|x|=" + Text(*t, r, cz) + ")");
-    pz.xtics.push_back(pretty(kind) + " " + Text(*t, r, cd));
+    // Single descriptors are named with their modality already ("visual |D|=100 L=1 S=XY").
+    const std::string name =
+        kind.rfind("single_", 0) == 0 ? Text(*t, r, cd) : "DLC " + Text(*t, r, cd);
+    ps.xtics.push_back(name + " (|x|=" + Text(*t, r, cz) + ")");
+    pz.xtics.push_back(name);
     if (!by_group.count(g)) order.push_back(g);
     for (auto* m : {&by_group, &size_group}) {
       PlotSeries& s = (*m)[g];

@@ -386,6 +386,31 @@ std::string GpQuote(const std::string& s) {
   return out + "'";
 }
 
+// gnuplot double-quoted string with the text wrapped at spaces into lines of about `width`
+// characters (joined with \n, which only double quotes interpret).
+std::string GpWrapped(const std::string& s, size_t width) {
+  std::string out = "\"", line;
+  auto flush = [&](bool last) {
+    for (char c : line) {
+      if (c == '"' || c == '\\') out += '\\';
+      out += (c == '\n' || c == '\r') ? ' ' : c;
+    }
+    if (!last) out += "\\n";
+    line.clear();
+  };
+  size_t start = 0;
+  while (start <= s.size()) {
+    size_t end = s.find(' ', start);
+    if (end == std::string::npos) end = s.size();
+    const std::string word = s.substr(start, end - start);
+    if (!line.empty() && line.size() + 1 + word.size() > width) flush(false);
+    line += (line.empty() ? "" : " ") + word;
+    start = end + 1;
+  }
+  flush(true);
+  return out + "\"";
+}
+
 void ValidatePlot(const Plot& p) {
   if (p.name.empty() || p.name.find('/') != std::string::npos)
     throw Error("plot '" + p.name + "' (title '" + p.title +
@@ -541,10 +566,34 @@ std::string AxisSettings(const Plot& p, size_t* nboxes, double* width) {
   if (p.logx) g += "set logscale x\n";
   if (p.logy) g += "set logscale y\n";
   if (!p.xtics.empty()) {
+    // Labels stay horizontal (rotated ones run off the image's edge); long ones are wrapped onto
+    // several lines, each about as wide as a category's slot.
+    size_t total = 0;
+    for (const auto& t : p.xtics) total += t.size() + 1;
+    const size_t width = total <= 80 ? 1000 : std::max<size_t>(10, 90 / p.xtics.size());
     g += "set xtics (";
     for (size_t i = 0; i < p.xtics.size(); ++i)
-      g += StrCat(i ? ", " : "", GpQuote(p.xtics[i]), " ", i);
-    g += ") rotate by -30 noenhanced\n";
+      g += StrCat(i ? ", " : "", GpWrapped(p.xtics[i], width), " ", i);
+    g += ") noenhanced\n";
+    // gnuplot leaves room for one line of tic labels: make room for the wrapped ones, the x label
+    // and a legend below.
+    size_t lines = 1;
+    for (const auto& t : p.xtics) {
+      const std::string w = GpWrapped(t, width);
+      size_t n = 1;
+      for (size_t k = 0; k + 1 < w.size(); ++k) n += w[k] == '\\' && w[k + 1] == 'n';
+      lines = std::max(lines, n);
+    }
+    if (lines > 1) {
+      size_t key_rows = 0;
+      if (p.key == "below") {
+        size_t n = 0;
+        for (const auto& ps : p.series) n += ps.in_key;
+        key_rows = (n + 1) / 2;  // gnuplot often lays a legend below out in two columns
+      }
+      g += StrCat("set xlabel offset 0,", -static_cast<double>(lines - 1), "\n");
+      g += StrCat("set bmargin ", lines + (p.xlabel.empty() ? 0 : 2) + key_rows + 1, "\n");
+    }
     g += StrCat("set xrange [-0.5:", p.xtics.size() - 0.5, "]\n");
   }
   const bool grouped = !p.xtics.empty() && *nboxes > 1 && p.group_bars;
@@ -553,7 +602,7 @@ std::string AxisSettings(const Plot& p, size_t* nboxes, double* width) {
     g += "set style fill solid 0.75 border -1\n";
     g += StrCat("set boxwidth ", Num(*width), " absolute\n");
   }
-  g += "set bars small\nset grid lc rgb '#dddddd'\n";
+  g += "set bars small\nset grid xtics ytics lt 1 lc rgb '#d8d8d8' lw 1\n";
   return g;
 }
 
@@ -637,7 +686,7 @@ std::string MultiPanelScript(const Plot& p) {
     body += "unset logscale\nset xrange [0:1]\nset yrange [0:1]\n";
     body += "set lmargin 0\nset rmargin 0\nset tmargin 0\nset bmargin 0\n";
     body += StrCat("set key center center horizontal maxcols ", per_row,
-                   " samplen 3 width 1 noenhanced\n");
+                   " samplen 3 width 2 reverse Left noenhanced\n");
     // A curve outside the range first: gnuplot 5.4 asserts on a plot made of keyentry only.
     body += "plot 2 notitle";
     for (size_t k = 0; k < key.size(); ++k) {

@@ -243,7 +243,7 @@ TEST_CASE("WritePlot renders PNG and SVG deterministically") {
   bars.logy = true;
   WritePlot(bars, d1);
   const std::string bgp = ReadFile(d1 + "/bars.gp");
-  CHECK(bgp.find("set xtics ('NARF' 0, 'PFH' 1, 'FPFH' 2)") != std::string::npos);
+  CHECK(bgp.find("set xtics (\"NARF\" 0, \"PFH\" 1, \"FPFH\" 2)") != std::string::npos);
   CHECK(bgp.find("boxerrorbars") != std::string::npos);
   CHECK(ReadFile(d1 + "/bars.png").compare(0, 4, "\x89PNG") == 0);
   fs::remove_all(d1);
