@@ -31,7 +31,8 @@ std::string Text(const Table& t, size_t r, int c) { return c < 0 ? "" : t.Format
 // Order of a parameter's values on the axis: numbers ascending, divisions none, X, Y, XY.
 bool ValueLess(const std::string& a, const std::string& b) {
   static const std::vector<std::string> kDiv = {"none", "X", "Y", "XY"};
-  const auto ia = std::find(kDiv.begin(), kDiv.end(), a), ib = std::find(kDiv.begin(), kDiv.end(), b);
+  const auto ia = std::find(kDiv.begin(), kDiv.end(), a),
+             ib = std::find(kDiv.begin(), kDiv.end(), b);
   if (ia != kDiv.end() || ib != kDiv.end()) return ia < ib;
   return std::atof(a.c_str()) < std::atof(b.c_str());
 }
@@ -92,7 +93,9 @@ void Figure37(AggregateOutput* out) {
   {
     Claim c;
     c.section = "3.1.6, Fig. 3.7";
-    c.claim = "Horizontal divisions (Y) clearly outperform vertical ones (X), and even grid divisions (XY)";
+    c.claim =
+        "Horizontal divisions (Y) clearly outperform vertical ones (X), and even grid divisions "
+        "(XY)";
     c.thesis = "figure only (no number given)";
     c.link = "figure_3_7_dlc_by_parameter";
     const double y = mean_at("same_source", "S=Y"), x = mean_at("same_source", "S=X"),

@@ -935,6 +935,41 @@ AggregateOutput Chapter3SpExperiment::Aggregate(const std::vector<JobOutcome>& j
                      r->at("train_frames").get<int>(), " train / ", r->at("test_frames").get<int>(), " test");
   }
   out.findings.push_back(timing);
+  // Claim of 3.2.3.2 on Table 3.11: the best 3DSP descriptor beats the best global descriptor.
+  for (const auto& t : out.tables) {
+    if (t.name != "table_3_11_3dsp_best") continue;
+    const int cf = t.ColumnIndex("feature"), ck = t.ColumnIndex("knn_accuracy_mean"),
+              cs = t.ColumnIndex("svm_accuracy_mean");
+    if (cf < 0 || ck < 0 || cs < 0) break;
+    double best3d = -1, bestg = -1;
+    std::string name3d, nameg;
+    for (size_t r = 0; r < t.rows.size(); ++r)
+      for (int c : {ck, cs}) {
+        if (t.rows[r][c].kind != Cell::Kind::kReal) continue;
+        const std::string f = t.rows[r][cf].text;
+        const std::string what = f + (c == ck ? " k-NN" : " SVM");
+        const double a = t.rows[r][c].real;
+        if (f.rfind("3DSP", 0) == 0) {
+          if (a > best3d) best3d = a, name3d = what;
+        } else if (a > bestg) {
+          bestg = a, nameg = what;
+        }
+      }
+    Claim c;
+    c.section = "3.2.3.2, Table 3.11";
+    c.claim = "The proposed descriptors clearly outperformed state-of-the-art global descriptors";
+    c.thesis = "best 3DSP 73.36% (3DSP-DNARF, SVM) vs best global 58.01% (ESF, k-NN)";
+    c.link = "table_3_11_3dsp_best";
+    if (best3d >= 0 && bestg >= 0) {
+      c.ours = StrCat("best 3DSP ", FormatReal(best3d, 2), "% (", name3d, ") vs best global ",
+                      FormatReal(bestg, 2), "% (", nameg, ")");
+      c.verdict = best3d > bestg ? Verdict::kHolds : Verdict::kDoesNotHold;
+      c.why = "best 3DSP mean accuracy above the best global descriptor's (any classifier)";
+    } else {
+      c.why = "the run lacks a 3DSP or a global descriptor";
+    }
+    out.claims.push_back(c);
+  }
   for (const auto& j : jobs)
     if (j.ok && j.result.contains("majority_baseline")) {
       out.findings.push_back(StrCat("Chance level: the most frequent test class holds ",

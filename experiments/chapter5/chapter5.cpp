@@ -1409,8 +1409,9 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
                                                       "desc_si"};
       const int mi = static_cast<int>(std::find(kOrder.begin(), kOrder.end(), m) - kOrder.begin());
       if (!s.x.empty())
-        panels.push_back({{index_of(noises, J(*r, "noise_mr")), index_of(scales, J(*r, "scale")), mi},
-                          std::move(s)});
+        panels.push_back(
+            {{index_of(noises, J(*r, "noise_mr")), index_of(scales, J(*r, "scale")), mi},
+             std::move(s)});
       const std::string label = StrCat(MethodLabel(m), " noise ", J(*r, "noise_mr"));
       stc[label].label = label;
       stc[label].color_key = MethodLabel(m);
@@ -1543,8 +1544,7 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
       add_claim(si, best_d == "SI", pr_gate, pr_caveat);
       if (mean_auc.count("SBP") && mean_auc.count("SHOT") && mean_auc.count("FPFH")) {
         sbp.why = "SBP's mean AUC above both";
-        add_claim(sbp,
-                  mean_auc["SBP"] > mean_auc["SHOT"] && mean_auc["SBP"] > mean_auc["FPFH"],
+        add_claim(sbp, mean_auc["SBP"] > mean_auc["SHOT"] && mean_auc["SBP"] > mean_auc["FPFH"],
                   pr_gate, pr_caveat);
       } else {
         not_checked(sbp, "the sweep lacks SBP, SHOT or FPFH descriptor jobs");
@@ -1583,8 +1583,8 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& jobs) const {
     c.thesis = "SBP 8 bytes, FPFH 132 bytes (16.5x)";
     c.link = "table_5_2_descriptor_sizes";
     if (sizes.count("SBP") && sizes.count("FPFH") && sizes["SBP"].second > 0) {
-      const double ratio = static_cast<double>(sizes["FPFH"].second) /
-                           static_cast<double>(sizes["SBP"].second);
+      const double ratio =
+          static_cast<double>(sizes["FPFH"].second) / static_cast<double>(sizes["SBP"].second);
       c.ours = StrCat("SBP ", sizes["SBP"].second, " bytes, FPFH ", sizes["FPFH"].second,
                       " bytes (", FormatReal(ratio, 1), "x)");
       c.why = "ratio of the stored sizes >= 16";

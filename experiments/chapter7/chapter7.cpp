@@ -531,8 +531,7 @@ AggregateOutput Chapter7::Aggregate(const std::vector<JobOutcome>& jobs) const {
       m3 += Num(it->second.at("nn"), "mota");
       ++n;
     }
-    if (n > 0)
-    {
+    if (n > 0) {
       Claim c;
       c.section = "7.2.1";
       c.claim =

@@ -9,12 +9,12 @@
 #include "core/util/fs.h"
 #include "core/util/log.h"
 #include "core/util/parallel.h"
+#include "experiments/chapter3/select_command.h"
 #include "experiments/harness/check.h"
 #include "experiments/harness/config.h"
 #include "experiments/harness/experiment.h"
 #include "experiments/harness/index.h"
 #include "experiments/harness/runner.h"
-#include "experiments/chapter3/select_command.h"
 #include "experiments/harness/slurm.h"
 
 using namespace hribench;

@@ -130,8 +130,10 @@ BrowserCheckResult CheckPageInBrowser(const std::string& html_path, const Browse
     ids.insert(Unescape((*it)[1].str()));
   for (const auto& t : PageTargets(html)) {
     const std::string& v = t.value;
-    if (t.kind == "img") ++res.images;
-    else ++res.links;
+    if (t.kind == "img")
+      ++res.images;
+    else
+      ++res.links;
     if (v.empty()) {
       res.problems.push_back("empty " + t.kind + " target");
       continue;
@@ -145,8 +147,7 @@ BrowserCheckResult CheckPageInBrowser(const std::string& html_path, const Browse
     }
     std::string rel = v.substr(0, v.find_first_of("?#"));
     if (rel.rfind("file://", 0) == 0) rel = rel.substr(7);
-    const fs::path target = rel[0] == '/' ? fs::path(PercentDecode(rel))
-                                          : dir / PercentDecode(rel);
+    const fs::path target = rel[0] == '/' ? fs::path(PercentDecode(rel)) : dir / PercentDecode(rel);
     std::error_code ec;
     if (!fs::exists(target, ec))
       res.problems.push_back((t.kind == "img" ? "image " : "link ") + v + ": " +
@@ -166,15 +167,15 @@ BrowserCheckResult CheckPageInBrowser(const std::string& html_path, const Browse
   probe_html.insert(body_end == std::string::npos ? probe_html.size() : body_end, kProbe);
   const fs::path probe = dir / StrCat(".browser-check-", ::getpid(), ".html");
   WriteFileAtomic(probe.string(), probe_html);
-  const std::string profile = (fs::temp_directory_path() /
-                               StrCat("hribench-chromium-", ::getpid(), "-", page.filename().string()))
+  const std::string profile = (fs::temp_directory_path() / StrCat("hribench-chromium-", ::getpid(),
+                                                                  "-", page.filename().string()))
                                   .string();
-  std::string cmd = StrCat(
-      "timeout ", o.timeout_seconds, " ", ShellQuote(chromium),
-      " --headless --no-sandbox --disable-gpu --hide-scrollbars --no-first-run "
-      "--disable-extensions --allow-file-access-from-files --user-data-dir=",
-      ShellQuote(profile), " --window-size=", o.window_width, ",", o.window_height,
-      " --virtual-time-budget=10000 --run-all-compositor-stages-before-draw");
+  std::string cmd =
+      StrCat("timeout ", o.timeout_seconds, " ", ShellQuote(chromium),
+             " --headless --no-sandbox --disable-gpu --hide-scrollbars --no-first-run "
+             "--disable-extensions --allow-file-access-from-files --user-data-dir=",
+             ShellQuote(profile), " --window-size=", o.window_width, ",", o.window_height,
+             " --virtual-time-budget=10000 --run-all-compositor-stages-before-draw");
   const std::string shot_tmp = o.screenshot.empty() ? "" : o.screenshot + ".tmp.png";
   if (!shot_tmp.empty()) cmd += " --screenshot=" + ShellQuote(fs::absolute(shot_tmp).string());
   cmd += " --dump-dom " + ShellQuote("file://" + probe.string()) + " 2>/dev/null";
@@ -220,7 +221,8 @@ BrowserCheckResult CheckPageInBrowser(const std::string& html_path, const Browse
     for (const auto& w : m.value("wide", nlohmann::json::array()))
       what += (what.empty() ? "" : "; ") + w.get<std::string>();
     res.problems.push_back(StrCat("page overflows the window: ", res.scroll_width, " px wide in a ",
-                                  res.inner_width, " px window", what.empty() ? "" : " (" + what + ")"));
+                                  res.inner_width, " px window",
+                                  what.empty() ? "" : " (" + what + ")"));
   }
   if (!shot_tmp.empty()) {
     if (!fs::exists(shot_tmp, ec) || fs::file_size(shot_tmp, ec) == 0) {

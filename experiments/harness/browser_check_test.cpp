@@ -3,6 +3,8 @@
 // resolved and nothing wider than the window, a screenshot of the top lands in the run folder; and
 // the check fails when an image or a link is broken or the page overflows. The latest report of
 // every chapter in the source tree's results/runs/ (make check writes them) is checked too.
+#include "experiments/harness/browser_check.h"
+
 #include <catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -10,7 +12,6 @@
 
 #include "core/util/error.h"
 #include "core/util/fs.h"
-#include "experiments/harness/browser_check.h"
 #include "experiments/harness/index.h"
 #include "tests/test_util.h"
 
@@ -65,7 +66,8 @@ TEST_CASE("a toy report renders in Chromium; broken images, links and overflow f
   REQUIRE(r.code == 0);
   REQUIRE(fs::exists(run + "/report.html"));
   REQUIRE(fs::exists(results + "/index.html"));  // the runner rebuilt the index
-  CHECK_THAT(ReadFile(results + "/index.html"), Catch::Contains("runs/toy/20260101-000000/report.html"));
+  CHECK_THAT(ReadFile(results + "/index.html"),
+             Catch::Contains("runs/toy/20260101-000000/report.html"));
   const std::string html = ReadFile(run + "/report.html");
   // The claims come first: before the figures, tables and provenance.
   CHECK(html.find("id=\"claims\"") < html.find("id=\"figures\""));
@@ -88,8 +90,8 @@ TEST_CASE("a toy report renders in Chromium; broken images, links and overflow f
     INFO(idx.Summary());
     CHECK(idx.ok());
     // The command the Makefile runs: exit 0, screenshot copied under the config's name.
-    const auto cmd = testing::RunHribench(StrCat("report ", results, " --check --screenshots ",
-                                                 d.path, "/shots"));
+    const auto cmd = testing::RunHribench(
+        StrCat("report ", results, " --check --screenshots ", d.path, "/shots"));
     INFO(cmd.out);
     CHECK(cmd.code == 0);
     CHECK(IsPng(d.path + "/shots/toy.png"));

@@ -153,10 +153,12 @@ struct Plot {
 enum class Verdict { kHolds, kDoesNotHold, kNotChecked };
 const char* VerdictName(Verdict v);  // "holds", "does not hold", "not checked"
 struct Claim {
-  std::string section;  // thesis section (and figure/table) it is stated in, e.g. "5.1.4.2, Fig. 5.12"
-  std::string claim;    // the claim in the thesis's words, e.g. "The best results are obtained with SI"
-  std::string thesis;   // the thesis's number or statement of the quantity ("" when it gives none)
-  std::string ours;     // our number(s), e.g. "mean AUC SI 0.412, SBP 0.233, ..."
+  std::string
+      section;  // thesis section (and figure/table) it is stated in, e.g. "5.1.4.2, Fig. 5.12"
+  std::string
+      claim;  // the claim in the thesis's words, e.g. "The best results are obtained with SI"
+  std::string thesis;  // the thesis's number or statement of the quantity ("" when it gives none)
+  std::string ours;    // our number(s), e.g. "mean AUC SI 0.412, SBP 0.233, ..."
   Verdict verdict = Verdict::kNotChecked;
   // Why: the test applied ("similar = within 0.1"), why it was not checked (data sanity failed,
   // not in this sweep), caveats (simulated data).

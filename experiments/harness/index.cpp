@@ -64,10 +64,14 @@ RunSummary Summarise(const fs::path& dir) {
     r.title = claims.value("title", "");
     for (const auto& c : claims.value("claims", nlohmann::json::array())) {
       const std::string v = c.value("verdict", "");
-      if (v == "holds") ++r.holds;
-      else if (v == "does not hold") ++r.fails;
-      else ++r.unchecked;
-      r.claim_lines.push_back(v + ": " + c.value("claim", "") + " (" + c.value("section", "") + ")");
+      if (v == "holds")
+        ++r.holds;
+      else if (v == "does not hold")
+        ++r.fails;
+      else
+        ++r.unchecked;
+      r.claim_lines.push_back(v + ": " + c.value("claim", "") + " (" + c.value("section", "") +
+                              ")");
     }
     r.warnings = static_cast<int>(claims.value("warnings", nlohmann::json::array()).size());
   }
@@ -118,9 +122,11 @@ std::string RunIndexHtml(const std::vector<RunSummary>& runs) {
       "h1{border-bottom:2px solid #444}table{border-collapse:collapse;width:100%;font-size:.9em}\n"
       "th,td{border:1px solid #ccc;padding:.3em .6em;vertical-align:top;text-align:left}\n"
       "th{background:#eee}tbody tr:nth-child(even){background:#fafafa}td{overflow-wrap:anywhere}\n"
-      ".v{display:inline-block;padding:0 .5em;border-radius:.8em;font-weight:bold;margin-right:.3em;"
+      ".v{display:inline-block;padding:0 "
+      ".5em;border-radius:.8em;font-weight:bold;margin-right:.3em;"
       "white-space:nowrap}\n.holds{background:#d4f4dd;color:#146c2e}.fails{background:#fde2e1;"
-      "color:#a51d2d}.unchecked{background:#eee;color:#555}.warn{background:#fff4ce;color:#7a5300}\n"
+      "color:#a51d2d}.unchecked{background:#eee;color:#555}.warn{background:#fff4ce;color:#7a5300}"
+      "\n"
       ".bad{color:#a51d2d;font-weight:bold}.notes{color:#555;font-size:.9em}\n"
       "details summary{cursor:pointer;color:#1a5fb4}\n</style>\n</head>\n<body>\n"
       "<h1>hribench: every run</h1>\n";
@@ -230,7 +236,8 @@ int ReportCommand(const ReportCommandOptions& o) {
       std::string name = config;
       for (const char* suffix : {"-small", "-full", "-tiny"}) {
         const std::string sfx = suffix;
-        if (name.size() > sfx.size() && name.compare(name.size() - sfx.size(), sfx.size(), sfx) == 0)
+        if (name.size() > sfx.size() &&
+            name.compare(name.size() - sfx.size(), sfx.size(), sfx) == 0)
           name.resize(name.size() - sfx.size());
       }
       fs::create_directories(o.screenshots_dir, ec);

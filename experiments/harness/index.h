@@ -45,8 +45,8 @@ std::string UpdateRunIndexFor(const std::string& run_dir);
 struct ReportCommandOptions {
   std::string results_dir = "results";
   // Render in headless Chromium (browser_check.h): index.html, the newest report of every config
-  // (runs/<config>/<time>/) and each run_dirs report; a screenshot of the top of each report is written to
-  // <run>/screenshot.png. Exit 1 when any page has a problem.
+  // (runs/<config>/<time>/) and each run_dirs report; a screenshot of the top of each report is
+  // written to <run>/screenshot.png. Exit 1 when any page has a problem.
   bool check = false;
   std::vector<std::string> run_dirs;
   // Also copy each checked report's screenshot to <screenshots_dir>/<config>.png, the profile

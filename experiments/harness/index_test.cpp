@@ -27,13 +27,14 @@ void MakeRun(const std::string& results, const std::string& config, const std::s
   WriteFileAtomic(d + "/provenance.json", prov.dump());
   if (!report) return;
   WriteFileAtomic(d + "/report.html", "<html></html>");
-  nlohmann::json claims = {{"title", "Chapter 5 <small>"}, {"claims", nlohmann::json::array()},
-                           {"warnings", {"w"}}};
+  nlohmann::json claims = {
+      {"title", "Chapter 5 <small>"}, {"claims", nlohmann::json::array()}, {"warnings", {"w"}}};
   for (char v : verdicts)
     claims["claims"].push_back({{"claim", "c"},
                                 {"section", "5.1"},
-                                {"verdict", v == 'h' ? "holds" : v == 'f' ? "does not hold"
-                                                                          : "not checked"}});
+                                {"verdict", v == 'h'   ? "holds"
+                                            : v == 'f' ? "does not hold"
+                                                       : "not checked"}});
   WriteFileAtomic(d + "/claims.json", claims.dump());
 }
 

@@ -1,7 +1,5 @@
 #include "experiments/harness/outputs.h"
 
-#include "experiments/harness/plot_style.h"
-
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -521,8 +519,8 @@ std::string SeriesWith(const PlotSeries& ps, const std::string& with) {
   const std::string colour = MethodColor(ps.color_key.empty() ? ps.label : ps.color_key);
   std::string o = " with " + with + " lc rgb " + GpQuote(colour);
   const bool boxes = with == "boxes" || with == "boxerrorbars";
-  const bool has_points = with == "points" || with == "linespoints" || with == "yerrorlines" ||
-                          with == "yerrorbars";
+  const bool has_points =
+      with == "points" || with == "linespoints" || with == "yerrorlines" || with == "yerrorbars";
   const bool has_lines = !boxes && with != "points" && with != "yerrorbars";
   if (has_lines) o += StrCat(" lw ", Num(ps.line_width), " dt ", SecondaryDashType(ps.dash));
   if (has_points) o += StrCat(" pt ", SecondaryPointType(ps.dash), " ps 1.1");
@@ -533,7 +531,8 @@ std::string SeriesWith(const PlotSeries& ps, const std::string& with) {
 std::string EffectiveWith(const PlotSeries& ps) {
   std::string with = ps.style;
   if (!ps.y_err.empty()) {
-    if (ps.style == "boxes") with = "boxerrorbars";
+    if (ps.style == "boxes")
+      with = "boxerrorbars";
     else if (ps.style == "lines" || ps.style == "linespoints" || ps.style == "points" ||
              ps.style == "steps" || ps.style == "impulses")
       with = "yerrorlines";
@@ -655,7 +654,8 @@ std::string MultiPanelScript(const Plot& p) {
   const int key_rows = key.empty() ? 0 : (static_cast<int>(key.size()) + per_row - 1) / per_row;
   const int key_px = key.empty() ? 0 : 24 * key_rows + 24;
   const int height = rows * panel_h + title_px + key_px;
-  const double th = static_cast<double>(title_px) / height, kh = static_cast<double>(key_px) / height;
+  const double th = static_cast<double>(title_px) / height,
+               kh = static_cast<double>(key_px) / height;
   const double pw = 1.0 / cols, ph = (1.0 - th - kh) / rows;
   size_t nboxes = 0;
   double bw = 0.8;
@@ -739,7 +739,8 @@ std::string PlotToGnuplotScript(const Plot& p) {
   g += StrCat("set terminal pngcairo size ", p.width, ",", p.height,
               " font 'DejaVu Sans,11' noenhanced\n");
   g += "set output hb_png\n" + plot;
-  g += StrCat("set terminal svg size ", p.width, ",", p.height, " font 'DejaVu Sans,11' noenhanced\n");
+  g += StrCat("set terminal svg size ", p.width, ",", p.height,
+              " font 'DejaVu Sans,11' noenhanced\n");
   g += "set output hb_svg\nreplot\nset output\n";
   return g;
 }

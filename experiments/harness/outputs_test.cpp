@@ -1,14 +1,15 @@
+#include "experiments/harness/outputs.h"
+
 #include <unistd.h>
 
 #include <catch.hpp>
 #include <cmath>
-#include <limits>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "core/util/error.h"
 #include "core/util/fs.h"
-#include "experiments/harness/outputs.h"
 #include "experiments/harness/plot_style.h"
 #include "experiments/harness/report.h"
 

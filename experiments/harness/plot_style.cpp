@@ -51,6 +51,11 @@ const std::vector<std::pair<std::string, std::string>>& Palette() {
       {"gold", "#000000"},
       {"ursus", "#0072b2"},
       {"floor", "#999999"},
+      // Chapter 5 datasets (figures with one series per dataset).
+      {"retrieval", "#882255"},
+      {"random views", "#117733"},
+      {"kinect", "#332288"},
+      {"space time", "#999933"},
       // The thesis's own values.
       {"thesis", "#000000"},
   };

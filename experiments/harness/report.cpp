@@ -146,7 +146,8 @@ std::string HtmlParagraph(const std::string& md) {
   return "<p>" + s + "</p>\n";
 }
 
-const char* kCss = R"(body{font-family:"DejaVu Sans",Helvetica,Arial,sans-serif;margin:1em auto;max-width:1400px;padding:0 1em;color:#222;line-height:1.4}
+const char* kCss =
+    R"(body{font-family:"DejaVu Sans",Helvetica,Arial,sans-serif;margin:1em auto;max-width:1400px;padding:0 1em;color:#222;line-height:1.4}
 h1{border-bottom:2px solid #444;margin:.2em 0 .3em;font-size:1.7em}h2{border-bottom:1px solid #bbb;margin-top:1.6em}h2#claims{margin-top:.6em}
 table{border-collapse:collapse;margin:.5em 0;font-size:.9em}
 th,td{border:1px solid #ccc;padding:.25em .6em;vertical-align:top}
@@ -176,9 +177,12 @@ dl.prov{display:grid;grid-template-columns:max-content auto;gap:.2em 1em}dl.prov
 
 const char* VerdictClass(Verdict v) {
   switch (v) {
-    case Verdict::kHolds: return "holds";
-    case Verdict::kDoesNotHold: return "fails";
-    case Verdict::kNotChecked: return "unchecked";
+    case Verdict::kHolds:
+      return "holds";
+    case Verdict::kDoesNotHold:
+      return "fails";
+    case Verdict::kNotChecked:
+      return "unchecked";
   }
   return "unchecked";
 }
@@ -196,8 +200,10 @@ std::string VerdictCounts(const std::vector<Claim>& claims) {
 std::string MdCell(const std::string& s) {
   std::string out;
   for (char c : MdText(s)) {
-    if (c == '|') out += "\\|";
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else
+      out += c;
   }
   return out;
 }
@@ -208,8 +214,7 @@ std::string ShortLink(const std::string& name) {
   std::smatch m;
   static const std::regex re("^(figure|table)_(\\d+)_(\\d+)_.*");
   if (std::regex_match(name, m, re))
-    return std::string(m[1].str() == "figure" ? "Fig. " : "Table ") + m[2].str() + "." +
-           m[3].str();
+    return std::string(m[1].str() == "figure" ? "Fig. " : "Table ") + m[2].str() + "." + m[3].str();
   static const std::regex plain("^(figure|table)_(\\d+)_(.*)$");
   if (std::regex_match(name, m, plain)) {
     std::string words = m[3].str();
@@ -223,9 +228,12 @@ std::string ShortLink(const std::string& name) {
 
 const char* VerdictName(Verdict v) {
   switch (v) {
-    case Verdict::kHolds: return "holds";
-    case Verdict::kDoesNotHold: return "does not hold";
-    case Verdict::kNotChecked: return "not checked";
+    case Verdict::kHolds:
+      return "holds";
+    case Verdict::kDoesNotHold:
+      return "does not hold";
+    case Verdict::kNotChecked:
+      return "not checked";
   }
   return "not checked";
 }
@@ -273,8 +281,8 @@ std::string ReportMarkdown(const ReportInput& in) {
   for (const auto& p : in.plots) {
     const std::string title = MdText(p.title.empty() ? p.name : p.title);
     m += "\n### " + title + "\n\n![" + title + "](plots/" + p.name + ".png)\n\n";
-    m += "[SVG](plots/" + p.name + ".svg), data `plots/" + p.name + ".dat`, script `plots/" + p.name +
-         ".gp`\n";
+    m += "[SVG](plots/" + p.name + ".svg), data `plots/" + p.name + ".dat`, script `plots/" +
+         p.name + ".gp`\n";
   }
 
   m += "\n## Tables\n";
@@ -375,7 +383,8 @@ std::string ReportHtml(const ReportInput& in) {
     const std::string stem = "plots/" + HtmlEscape(p.name);
     h += "<figure id=\"" + HtmlEscape(p.name) + "\">\n<img src=\"" + stem + ".png\" alt=\"" + pt +
          "\">\n<figcaption>" + pt + " (<a href=\"" + stem + ".svg\">SVG</a>, <a href=\"" + stem +
-         ".dat\">data</a>, <a href=\"" + stem + ".gp\">gnuplot script</a>)</figcaption>\n</figure>\n";
+         ".dat\">data</a>, <a href=\"" + stem +
+         ".gp\">gnuplot script</a>)</figcaption>\n</figure>\n";
   }
 
   h += "<h2 id=\"tables\">Tables</h2>\n";
@@ -383,7 +392,8 @@ std::string ReportHtml(const ReportInput& in) {
   std::set<std::string> plot_names;
   for (const auto& p : in.plots) plot_names.insert(p.name);
   for (const auto& t : in.tables) {
-    // A table that has a plot of the same name (its data) gets its own anchor; links go to the plot.
+    // A table that has a plot of the same name (its data) gets its own anchor; links go to the
+    // plot.
     const std::string id = plot_names.count(t.name) ? "table-" + t.name : t.name;
     h += "<h3 id=\"" + HtmlEscape(id) + "\">" + HtmlEscape(t.title.empty() ? t.name : t.title) +
          "</h3>\n";
@@ -446,9 +456,9 @@ nlohmann::json ClaimsJson(const ReportInput& in) {
 }
 
 void WriteReport(const ReportInput& in, const std::string& run_dir) {
-  WriteFileAtomic(run_dir + "/claims.json",
-                  ClaimsJson(in).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
-                      "\n");
+  WriteFileAtomic(
+      run_dir + "/claims.json",
+      ClaimsJson(in).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   WriteFileAtomic(run_dir + "/report.md", ReportMarkdown(in));
   WriteFileAtomic(run_dir + "/report.html", ReportHtml(in));
 }

@@ -22,9 +22,9 @@
 #include "core/util/log.h"
 #include "core/util/parallel.h"
 #include "core/util/timer.h"
+#include "experiments/harness/index.h"
 #include "experiments/harness/inputs.h"
 #include "experiments/harness/outputs.h"
-#include "experiments/harness/index.h"
 #include "experiments/harness/report.h"
 
 namespace hribench::exp {

@@ -6,8 +6,8 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <thread>
 
@@ -153,10 +153,13 @@ class ToyExperiment : public Experiment {
       if (!j.ok) continue;
       ++ok;
       const double x = static_cast<double>(j.params.at("params.x").as_int());
-      exact += std::abs(j.result.at("value").get<double>() - x * x * j.params.at("params.y").as_real()) < 1e-9;
+      exact += std::abs(j.result.at("value").get<double>() -
+                        x * x * j.params.at("params.y").as_real()) < 1e-9;
     }
     c.ours = StrCat(exact, " of ", ok, " finished jobs");
-    c.verdict = ok == 0 ? Verdict::kNotChecked : exact == ok ? Verdict::kHolds : Verdict::kDoesNotHold;
+    c.verdict = ok == 0       ? Verdict::kNotChecked
+                : exact == ok ? Verdict::kHolds
+                              : Verdict::kDoesNotHold;
     c.why = ok == 0 ? "no job finished" : "|value - x^2 y| < 1e-9";
     c.link = "toy_results";
     out.claims.push_back(c);
