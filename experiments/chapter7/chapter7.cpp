@@ -504,9 +504,8 @@ AggregateOutput Chapter7::Aggregate(const std::vector<JobOutcome>& jobs) const {
       c.ours = StrCat("Kendall tau (sequence order vs decreasing MOTA) = ", FormatReal(tau, 3));
       c.verdict = tau > 0.5 ? Verdict::kHolds : Verdict::kDoesNotHold;
       c.why =
-          "tau > 0.5 (1 = strictly harder with each sequence); SIMULATED sequences whose paths "
-          "follow the thesis's descriptions, so this checks the simulator as much as the "
-          "trackers and says nothing about the real InLiDa";
+          "tau > 0.5 (1 = strictly harder with each sequence); on SIMULATED sequences, so it "
+          "checks the simulator as much as the trackers (see Warnings)";
       c.link = "table_7_tracking_accuracy";
       out.claims.push_back(c);
     }

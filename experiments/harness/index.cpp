@@ -122,6 +122,7 @@ std::string RunIndexHtml(const std::vector<RunSummary>& runs) {
       "h1{border-bottom:2px solid #444}table{border-collapse:collapse;width:100%;font-size:.9em}\n"
       "th,td{border:1px solid #ccc;padding:.3em .6em;vertical-align:top;text-align:left}\n"
       "th{background:#eee}tbody tr:nth-child(even){background:#fafafa}td{overflow-wrap:anywhere}\n"
+      "td:nth-child(1),td:nth-child(2),td:nth-child(5){white-space:nowrap}\n"
       ".v{display:inline-block;padding:0 "
       ".5em;border-radius:.8em;font-weight:bold;margin-right:.3em;"
       "white-space:nowrap}\n.holds{background:#d4f4dd;color:#146c2e}.fails{background:#fde2e1;"
@@ -139,7 +140,12 @@ std::string RunIndexHtml(const std::vector<RunSummary>& runs) {
        "</th><th>commit</th><th>status</th><th>claims</th><th>report</th></tr></thead>\n<tbody>\n";
   for (const auto& r : runs) {
     const std::string rel = "runs/" + r.config + "/" + r.folder + "/";
-    h += "<tr><td>" + HtmlEscape(r.start) + "</td><td>" + HtmlEscape(r.config) + "</td><td>" +
+    std::string when = r.start;  // "2026-12-15T16:31:10Z" -> "2026-12-15 16:31:10"
+    if (when.size() == 20 && when[10] == 'T' && when.back() == 'Z') {
+      when[10] = ' ';
+      when.pop_back();
+    }
+    h += "<tr><td>" + HtmlEscape(when) + "</td><td>" + HtmlEscape(r.config) + "</td><td>" +
          HtmlEscape(r.profile) + "</td><td>" + HtmlEscape(r.experiment) + "</td><td><code>" +
          HtmlEscape(r.commit) + "</code></td><td" + (r.ok ? "" : " class=\"bad\"") + ">" +
          HtmlEscape(r.status) + "</td><td>";
