@@ -42,6 +42,7 @@
 #include "experiments/chapter3/classify.h"
 #include "experiments/chapter3/distances.h"
 #include "experiments/chapter3/evaluate.h"
+#include "experiments/chapter3/figures.h"
 #include "experiments/chapter3/frames.h"
 #include "experiments/chapter3/options.h"
 #include "experiments/chapter3/pca_stage.h"
@@ -50,6 +51,7 @@
 #include "experiments/chapter3/timing.h"
 #include "experiments/chapter3/words.h"
 #include "experiments/harness/experiment.h"
+#include "experiments/harness/home.h"
 
 namespace hribench::exp {
 namespace {
@@ -140,6 +142,7 @@ AggregateOutput Chapter3Experiment::Aggregate(const std::vector<JobOutcome>& job
   b.Apply(job->params);
   AggregateOutput out =
       ch3::BuildChapter3Output(ch3::Chapter3ResultFromJson(job->result), o.selection);
+  AddChapter3Figures(&out, ReferenceDir());  // Figs 3.7, 3.8 and their claims, from the tables
   if (jobs.size() > 1)
     out.findings.insert(out.findings.begin(), StrCat("chapter3: the sweep has ", jobs.size(),
                                                      " jobs; tables show the first finished one (",

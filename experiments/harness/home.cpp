@@ -19,9 +19,15 @@ std::string FindHome() {
   if (!ec) {
     const fs::path share = exe.parent_path() / ".." / "share" / "hribench";
     if (fs::is_directory(share, ec)) return fs::weakly_canonical(share, ec).string();
-    std::ifstream marker(exe.parent_path() / "hribench-home");
-    std::string src;
-    if (marker && std::getline(marker, src) && fs::is_directory(Trim(src), ec)) return Trim(src);
+    // The build tree's marker, beside the executable or (for test programs in the build tree's
+    // subfolders) a few folders above it.
+    fs::path dir = exe.parent_path();
+    for (int up = 0; up < 4 && !dir.empty(); ++up, dir = dir.parent_path()) {
+      std::ifstream marker(dir / "hribench-home");
+      std::string src;
+      if (marker && std::getline(marker, src) && fs::is_directory(Trim(src), ec)) return Trim(src);
+      if (dir == dir.root_path()) break;
+    }
   }
   return fs::current_path(ec).string();
 }

@@ -4,7 +4,8 @@
 //   1. $HRIBENCH_HOME;
 //   2. <dir of the executable>/../share/hribench, when it exists (`cmake --install` layout);
 //   3. the source tree a build-tree binary was configured from (CMake writes its path into
-//      <build>/hribench-home beside the executable);
+//      <build>/hribench-home beside the executable, or up to three folders above it for the test
+//      programs in the build tree's subfolders);
 //   4. the working directory.
 // Run folders and the cache default to the working directory instead (cache.h, MakeRunDir).
 #pragma once

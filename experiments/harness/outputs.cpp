@@ -15,6 +15,7 @@
 #include "core/util/error.h"
 #include "core/util/fs.h"
 #include "experiments/harness/process.h"
+#include "experiments/harness/plot_style.h"
 
 namespace hribench::exp {
 
@@ -407,6 +408,31 @@ std::string GpQuote(const std::string& s) {
   return out + "'";
 }
 
+// gnuplot double-quoted string with the text wrapped at spaces into lines of about `width`
+// characters (joined with \n, which only double quotes interpret).
+std::string GpWrapped(const std::string& s, size_t width) {
+  std::string out = "\"", line;
+  auto flush = [&](bool last) {
+    for (char c : line) {
+      if (c == '"' || c == '\\') out += '\\';
+      out += (c == '\n' || c == '\r') ? ' ' : c;
+    }
+    if (!last) out += "\\n";
+    line.clear();
+  };
+  size_t start = 0;
+  while (start <= s.size()) {
+    size_t end = s.find(' ', start);
+    if (end == std::string::npos) end = s.size();
+    const std::string word = s.substr(start, end - start);
+    if (!line.empty() && line.size() + 1 + word.size() > width) flush(false);
+    line += (line.empty() ? "" : " ") + word;
+    start = end + 1;
+  }
+  flush(true);
+  return out + "\"";
+}
+
 void ValidatePlot(const Plot& p) {
   if (p.name.empty() || p.name.find('/') != std::string::npos)
     throw Error("plot '" + p.name + "' (title '" + p.title +
@@ -452,6 +478,211 @@ std::string PlotToData(const Plot& p) {
   return out;
 }
 
+namespace {
+
+// "[a:b]" with '*' for an open (NaN) side.
+std::string Range(double lo, double hi) {
+  return "[" + (std::isnan(lo) ? std::string("*") : Num(lo)) + ":" +
+         (std::isnan(hi) ? std::string("*") : Num(hi)) + "]";
+}
+
+// The `with` clause and colour / dash / point options of series s.
+std::string SeriesWith(const PlotSeries& ps, const std::string& with) {
+  const std::string colour = MethodColor(ps.color_key.empty() ? ps.label : ps.color_key);
+  std::string o = " with " + with + " lc rgb " + GpQuote(colour);
+  const bool boxes = with == "boxes" || with == "boxerrorbars";
+  const bool has_points =
+      with == "points" || with == "linespoints" || with == "yerrorlines" || with == "yerrorbars";
+  const bool has_lines = !boxes && with != "points" && with != "yerrorbars";
+  if (has_lines) o += StrCat(" lw ", Num(ps.line_width), " dt ", SecondaryDashType(ps.dash));
+  if (has_points) o += StrCat(" pt ", SecondaryPointType(ps.dash), " ps 1.1");
+  return o;
+}
+
+// Style of a series after error bars are taken into account.
+std::string EffectiveWith(const PlotSeries& ps) {
+  std::string with = ps.style;
+  if (!ps.y_err.empty()) {
+    if (ps.style == "boxes")
+      with = "boxerrorbars";
+    else if (ps.style == "lines" || ps.style == "linespoints" || ps.style == "points" ||
+             ps.style == "steps" || ps.style == "impulses")
+      with = "yerrorlines";
+  }
+  return with;
+}
+
+// Axis settings shared by the single- and multi-panel layouts; sets *width (bar width) and
+// *nboxes.
+std::string AxisSettings(const Plot& p, size_t* nboxes, double* width) {
+  std::string g;
+  *nboxes = 0;
+  bool nonneg = true;
+  for (const auto& s : p.series) {
+    *nboxes += s.style == "boxes";
+    for (double y : s.y) nonneg = nonneg && !(y < 0);
+  }
+  // Bars start at zero on a linear axis (autoscale would start them at the smallest value).
+  const bool bars_from_zero = *nboxes > 0 && nonneg && !p.logy && std::isnan(p.ymin);
+  const bool fixed_x = !std::isnan(p.xmin) || !std::isnan(p.xmax);
+  const bool fixed_y = !std::isnan(p.ymin) || !std::isnan(p.ymax);
+  // Margins inside autoscaled linear axes so points at the extremes are not drawn on the border
+  // (on log axes autoscaling already extends to the next decade; fixed ranges get none).
+  const std::string ox = p.logx || fixed_x ? "0" : "graph 0.03";
+  const std::string oy = p.logy || fixed_y ? "0" : "graph 0.05";
+  g += "set offsets " + ox + ", " + ox + ", " + oy + ", " + (bars_from_zero ? "0" : oy) + "\n";
+  if (bars_from_zero) g += "set yrange [0:*]\n";
+  if (fixed_x && p.xtics.empty()) g += "set xrange " + Range(p.xmin, p.xmax) + "\n";
+  if (fixed_y) g += "set yrange " + Range(p.ymin, p.ymax) + "\n";
+  if (p.logx) g += "set logscale x\n";
+  if (p.logy) g += "set logscale y\n";
+  if (!p.xtics.empty()) {
+    // Labels stay horizontal (rotated ones run off the image's edge); long ones are wrapped onto
+    // several lines, each about as wide as a category's slot.
+    size_t total = 0;
+    for (const auto& t : p.xtics) total += t.size() + 1;
+    const size_t width = total <= 80 ? 1000 : std::max<size_t>(10, 90 / p.xtics.size());
+    g += "set xtics (";
+    for (size_t i = 0; i < p.xtics.size(); ++i)
+      g += StrCat(i ? ", " : "", GpWrapped(p.xtics[i], width), " ", i);
+    g += ") noenhanced\n";
+    // gnuplot leaves room for one line of tic labels: make room for the wrapped ones, the x label
+    // and a legend below.
+    size_t lines = 1;
+    for (const auto& t : p.xtics) {
+      const std::string w = GpWrapped(t, width);
+      size_t n = 1;
+      for (size_t k = 0; k + 1 < w.size(); ++k) n += w[k] == '\\' && w[k + 1] == 'n';
+      lines = std::max(lines, n);
+    }
+    if (lines > 1) {
+      size_t key_rows = 0;
+      if (p.key == "below") {
+        size_t n = 0;
+        for (const auto& ps : p.series) n += ps.in_key;
+        key_rows = (n + 1) / 2;  // gnuplot often lays a legend below out in two columns
+      }
+      g += StrCat("set xlabel offset 0,", -static_cast<double>(lines - 1), "\n");
+      g += StrCat("set bmargin ", lines + (p.xlabel.empty() ? 0 : 2) + key_rows + 1, "\n");
+    }
+    g += StrCat("set xrange [-0.5:", p.xtics.size() - 0.5, "]\n");
+  }
+  const bool grouped = !p.xtics.empty() && *nboxes > 1 && p.group_bars;
+  *width = grouped ? 0.8 / static_cast<double>(*nboxes) : 0.8;
+  if (*nboxes > 0) {
+    g += "set style fill solid 0.75 border -1\n";
+    g += StrCat("set boxwidth ", Num(*width), " absolute\n");
+  }
+  g += "set bars small\nset grid xtics ytics lt 1 lc rgb '#d8d8d8' lw 1\n";
+  return g;
+}
+
+// "hb_data index s using ... with ..." for the series in `idx` (grouped bars share a slot).
+std::string PlotCommand(const Plot& p, const std::vector<size_t>& idx, bool titles, size_t nboxes,
+                        double width) {
+  const bool grouped = !p.xtics.empty() && nboxes > 1 && p.group_bars;
+  std::string plot = "plot ";
+  size_t box_i = 0;
+  for (size_t s = 0; s < p.series.size(); ++s) {
+    const PlotSeries& ps = p.series[s];
+    const bool mine = std::find(idx.begin(), idx.end(), s) != idx.end();
+    if (ps.style == "boxes" && grouped && !mine) ++box_i;  // slot stays reserved
+    if (!mine) continue;
+    std::string xexpr = "1";
+    if (ps.style == "boxes" && grouped) {
+      const double off = (static_cast<double>(box_i) - (nboxes - 1) / 2.0) * width;
+      xexpr = "($1" + std::string(off < 0 ? "" : "+") + Num(off) + ")";
+    }
+    if (ps.style == "boxes") ++box_i;
+    std::string cols = xexpr + ":2";
+    if (!ps.y_err.empty()) cols += ":3";
+    plot += StrCat(plot.size() > 5 ? ", \\\n     " : "", "hb_data index ", s, " using ", cols,
+                   SeriesWith(ps, EffectiveWith(ps)),
+                   titles && ps.in_key ? " title " + GpQuote(ps.label) : std::string(" notitle"));
+  }
+  return plot + "\n";
+}
+
+std::string MultiPanelScript(const Plot& p) {
+  std::vector<std::string> panels;
+  for (const auto& s : p.series)
+    if (std::find(panels.begin(), panels.end(), s.panel) == panels.end()) panels.push_back(s.panel);
+  const int n = static_cast<int>(panels.size());
+  int cols = p.panel_columns > 0 ? p.panel_columns
+                                 : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  cols = std::max(1, std::min(cols, n));
+  const int rows = (n + cols - 1) / cols;
+  // Legend entries: each (label, colour, dash) once, in first-appearance order.
+  std::vector<size_t> key;
+  for (size_t s = 0; s < p.series.size(); ++s) {
+    if (!p.series[s].in_key) continue;
+    bool dup = false;
+    for (size_t k : key) dup = dup || p.series[k].label == p.series[s].label;
+    if (!dup) key.push_back(s);
+  }
+  const int panel_w = 420, panel_h = 320, title_px = 44;
+  const int width = std::max(640, cols * panel_w + 40);
+  const int per_row = std::max(1, width / 190);
+  const int key_rows = key.empty() ? 0 : (static_cast<int>(key.size()) + per_row - 1) / per_row;
+  const int key_px = key.empty() ? 0 : 24 * key_rows + 24;
+  const int height = rows * panel_h + title_px + key_px;
+  const double th = static_cast<double>(title_px) / height,
+               kh = static_cast<double>(key_px) / height;
+  const double pw = 1.0 / cols, ph = (1.0 - th - kh) / rows;
+  size_t nboxes = 0;
+  double bw = 0.8;
+  const std::string axes = AxisSettings(p, &nboxes, &bw);
+
+  std::string body = "reset\n";
+  body += "set multiplot title " + GpQuote(p.title) + " font ',13' noenhanced\n";
+  body += "unset key\nset lmargin 9\nset rmargin 2\nset tmargin 2.2\nset bmargin 3.6\n";
+  body += axes;
+  for (int i = 0; i < n; ++i) {
+    const int r = i / cols, c = i % cols;
+    std::vector<size_t> idx;
+    for (size_t s = 0; s < p.series.size(); ++s)
+      if (p.series[s].panel == panels[i]) idx.push_back(s);
+    body += StrCat("# panel ", i, ": ", panels[i], "\n");
+    body += "set origin " + Num(c * pw) + ", " + Num(1.0 - th - (r + 1) * ph) + "\n";
+    body += "set size " + Num(pw) + ", " + Num(ph) + "\n";
+    body += "set title " + GpQuote(panels[i]) + " noenhanced\n";
+    const bool bottom = i + cols >= n;  // no panel below it
+    body += "set xlabel " + GpQuote(bottom ? p.xlabel : "") + " noenhanced\n";
+    body += "set ylabel " + GpQuote(c == 0 ? p.ylabel : "") + " noenhanced\n";
+    body += PlotCommand(p, idx, false, nboxes, bw);
+  }
+  if (!key.empty()) {
+    body += "# shared legend below the panels\n";
+    body += "set origin 0, 0\nset size 1, " + Num(kh) + "\n";
+    body += "unset title\nunset xlabel\nunset ylabel\nunset border\nunset tics\nunset grid\n";
+    body += "unset logscale\nset xrange [0:1]\nset yrange [0:1]\n";
+    body += "set lmargin 0\nset rmargin 0\nset tmargin 0\nset bmargin 0\n";
+    body += StrCat("set key center center horizontal maxcols ", per_row,
+                   " samplen 3 width 2 reverse Left noenhanced\n");
+    // A curve outside the range first: gnuplot 5.4 asserts on a plot made of keyentry only.
+    body += "plot 2 notitle";
+    for (size_t k = 0; k < key.size(); ++k) {
+      const PlotSeries& ps = p.series[key[k]];
+      std::string with = EffectiveWith(ps);
+      if (with == "boxerrorbars") with = "boxes";
+      if (with == "yerrorlines") with = "linespoints";
+      if (with == "yerrorbars") with = "points";
+      body += StrCat(", \\\n     keyentry", SeriesWith(ps, with), " title ", GpQuote(ps.label));
+    }
+    body += "\n";
+  }
+  body += "unset multiplot\n";
+  std::string g;
+  g += StrCat("set terminal pngcairo size ", width, ",", height,
+              " font 'DejaVu Sans,11' noenhanced\n");
+  g += "set output hb_png\n" + body;
+  g += StrCat("set terminal svg size ", width, ",", height, " font 'DejaVu Sans,11' noenhanced\n");
+  g += "set output hb_svg\n" + body + "set output\n";
+  return g;
+}
+
+}  // namespace
+
 std::string PlotToGnuplotScript(const Plot& p) {
   std::string g;
   g += "# gnuplot script generated by hribench for plot " + p.name + ".\n";
@@ -459,66 +690,29 @@ std::string PlotToGnuplotScript(const Plot& p) {
   g += "if (!exists('hb_png')) hb_png = " + GpQuote(p.name + ".png") + "\n";
   g += "if (!exists('hb_svg')) hb_svg = " + GpQuote(p.name + ".svg") + "\n";
   g += "hb_data = " + GpQuote(p.name + ".dat") + "\n";
+  bool multi = false;
+  for (const auto& s : p.series) multi = multi || !s.panel.empty();
+  if (multi) return g + MultiPanelScript(p);
   g += "set title " + GpQuote(p.title) + " noenhanced\n";
   g += "set xlabel " + GpQuote(p.xlabel) + " noenhanced\n";
   g += "set ylabel " + GpQuote(p.ylabel) + " noenhanced\n";
-  g += "set grid\nset key outside right top noenhanced\n";
-  // Bars start at zero on a linear axis (autoscale would start them at the smallest value).
+  if (p.key == "below")
+    g += "set key below horizontal maxcols 4 noenhanced\n";
+  else if (p.key == "inside")
+    g += "set key inside left top opaque box noenhanced\n";
+  else
+    g += "set key outside right top vertical noenhanced\n";
   size_t nboxes = 0;
-  bool nonneg = true;
-  for (const auto& s : p.series) {
-    nboxes += s.style == "boxes";
-    for (double y : s.y) nonneg = nonneg && !(y < 0);
-  }
-  const bool bars_from_zero = nboxes > 0 && nonneg && !p.logy;
-  // Margins inside autoscaled linear axes so points at the extremes are not drawn on the border
-  // (on log axes autoscaling already extends to the next decade).
-  const std::string ox = p.logx ? "0" : "graph 0.03", oy = p.logy ? "0" : "graph 0.05";
-  g += "set offsets " + ox + ", " + ox + ", " + oy + ", " + (bars_from_zero ? "0" : oy) + "\n";
-  if (bars_from_zero) g += "set yrange [0:*]\n";
-  if (p.logx) g += "set logscale x\n";
-  if (p.logy) g += "set logscale y\n";
-  if (!p.xtics.empty()) {
-    g += "set xtics (";
-    for (size_t i = 0; i < p.xtics.size(); ++i)
-      g += StrCat(i ? ", " : "", GpQuote(p.xtics[i]), " ", i);
-    g += ") rotate by -30 noenhanced\n";
-    g += StrCat("set xrange [-0.5:", p.xtics.size() - 0.5, "]\n");
-  }
-  // Grouped bars: several "boxes" series on a categorical axis share each category's slot.
-  const bool grouped = !p.xtics.empty() && nboxes > 1;
-  const double width = grouped ? 0.8 / static_cast<double>(nboxes) : 0.8;
-  if (nboxes > 0) {
-    g += "set style fill solid 0.6 border -1\n";
-    g += StrCat("set boxwidth ", Num(width), " absolute\n");
-  }
-  g += "set bars small\n";
-  std::string plot = "plot ";
-  size_t box_i = 0;
-  for (size_t s = 0; s < p.series.size(); ++s) {
-    const PlotSeries& ps = p.series[s];
-    std::string xexpr = "1";
-    if (ps.style == "boxes" && grouped) {
-      const double off = (static_cast<double>(box_i) - (nboxes - 1) / 2.0) * width;
-      xexpr = "($1" + std::string(off < 0 ? "" : "+") + Num(off) + ")";
-    }
-    if (ps.style == "boxes") ++box_i;
-    std::string with = ps.style;
-    std::string cols = xexpr + ":2";
-    if (!ps.y_err.empty()) {
-      cols += ":3";
-      if (ps.style == "boxes")
-        with = "boxerrorbars";
-      else if (ps.style == "lines" || ps.style == "linespoints" || ps.style == "points" ||
-               ps.style == "steps" || ps.style == "impulses")
-        with = "yerrorlines";
-    }
-    plot += StrCat(s ? ", \\\n     " : "", "hb_data index ", s, " using ", cols, " with ", with,
-                   " title ", GpQuote(ps.label));
-  }
-  g += "set terminal pngcairo size 1000,640 font 'DejaVu Sans,11' noenhanced\n";
-  g += "set output hb_png\n" + plot + "\n";
-  g += "set terminal svg size 1000,640 font 'DejaVu Sans,11' noenhanced\n";
+  double width = 0.8;
+  g += AxisSettings(p, &nboxes, &width);
+  std::vector<size_t> all(p.series.size());
+  for (size_t s = 0; s < all.size(); ++s) all[s] = s;
+  const std::string plot = PlotCommand(p, all, true, nboxes, width);
+  g += StrCat("set terminal pngcairo size ", p.width, ",", p.height,
+              " font 'DejaVu Sans,11' noenhanced\n");
+  g += "set output hb_png\n" + plot;
+  g += StrCat("set terminal svg size ", p.width, ",", p.height,
+              " font 'DejaVu Sans,11' noenhanced\n");
   g += "set output hb_svg\nreplot\nset output\n";
   return g;
 }

@@ -25,6 +25,7 @@
 #include "experiments/harness/cache.h"
 #include "experiments/harness/execute.h"
 #include "experiments/harness/home.h"
+#include "experiments/harness/index.h"
 #include "experiments/harness/inputs.h"
 #include "experiments/harness/outputs.h"
 #include "experiments/harness/report.h"
@@ -82,6 +83,8 @@ AggregateInfo AggregateRun(const Plan& plan, const std::string& cache_dir,
     in.config_text = plan.resolved_yaml;
     in.tables = agg.tables;
     in.plots = plan.outputs.plots ? agg.plots : std::vector<Plot>{};
+    in.claims = agg.claims;
+    in.warnings = agg.warnings;
     in.findings = agg.findings;
     in.reference_dir = ReferenceDir();
     in.provenance = provenance;
@@ -348,11 +351,13 @@ int RunLocal(const RunOptions& options) {
       WriteFileAtomic(run_dir + "/provenance.json", prov.dump(2) + "\n");
     } catch (const std::exception&) {
     }
+    UpdateRunIndexFor(run_dir);
     return 1;
   }
   prov["end"] = IsoTime(std::chrono::system_clock::now());
   prov["wall_seconds"] = wall.Seconds();
   WriteFileAtomic(run_dir + "/provenance.json", prov.dump(2) + "\n");
+  UpdateRunIndexFor(run_dir);  // results/index.html
 
   if (!options.quiet) {
     std::fprintf(stderr,

@@ -23,6 +23,7 @@
 #include "experiments/harness/json_fields.h"
 #include "experiments/harness/process.h"
 #include "experiments/harness/text.h"
+#include "experiments/harness/index.h"
 
 namespace hribench::exp {
 
@@ -281,6 +282,7 @@ int RunSlurmAggregate(const std::string& manifest_path) {
                   {"with_result", plan.jobs.size() - agg.missing},
                   {"missing", agg.missing}};
   WriteFileAtomic(m.run_dir + "/provenance.json", prov.dump(2) + "\n");
+  UpdateRunIndexFor(m.run_dir);  // results/index.html
   const char* id = std::getenv("SLURM_JOB_ID");
   const nlohmann::json done = {{"slurm_job_id", id ? id : "local"},
                                {"at", IsoNow()},
