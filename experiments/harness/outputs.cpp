@@ -14,8 +14,8 @@
 
 #include "core/util/error.h"
 #include "core/util/fs.h"
-#include "experiments/harness/process.h"
 #include "experiments/harness/plot_style.h"
+#include "experiments/harness/process.h"
 
 namespace hribench::exp {
 

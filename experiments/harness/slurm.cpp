@@ -20,10 +20,10 @@
 #include "core/util/fs.h"
 #include "core/util/hash.h"
 #include "experiments/harness/cache.h"
+#include "experiments/harness/index.h"
 #include "experiments/harness/json_fields.h"
 #include "experiments/harness/process.h"
 #include "experiments/harness/text.h"
-#include "experiments/harness/index.h"
 
 namespace hribench::exp {
 
