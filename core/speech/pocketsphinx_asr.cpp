@@ -1,9 +1,11 @@
 #include "core/speech/pocketsphinx_asr.h"
 
 #include <pocketsphinx.h>
+#include <sphinxbase/err.h>
 
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include "core/util/error.h"
@@ -24,12 +26,32 @@ struct PocketsphinxRecognizer::Impl {
   ps_decoder_t* ps = nullptr;
 };
 
+namespace {
+
+// sphinxbase keeps one process-wide log FILE*. With "-logfn", every ps_init fopen()s a new log and
+// fclose()s the previous one, so two decoders built in two worker threads closed each other's
+// FILE while it was written to (CI abort "malloc(): unaligned tcache chunk detected" in
+// chapter6-asr-small on 2 threads). Logging is switched off once, before any decoder exists, and
+// decoders are built and freed under one lock; decoding itself uses only the decoder's own state.
+std::mutex& DecoderLifetimeMutex() {
+  static std::mutex m;
+  return m;
+}
+
+void DisableSphinxLogOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] { err_set_logfp(nullptr); });
+}
+
+}  // namespace
+
 PocketsphinxRecognizer::PocketsphinxRecognizer(const PocketsphinxOptions& o)
     : impl_(std::make_unique<Impl>()) {
   if (const std::string err = o.Check(); !err.empty()) throw Error("pocketsphinx: " + err);
-  impl_->config =
-      cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", o.hmm.c_str(), "-dict", o.dict.c_str(), "-lm",
-                  o.lm.c_str(), "-logfn", "/dev/null", "-samprate", "16000", nullptr);
+  DisableSphinxLogOnce();
+  std::lock_guard<std::mutex> lock(DecoderLifetimeMutex());
+  impl_->config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", o.hmm.c_str(), "-dict",
+                              o.dict.c_str(), "-lm", o.lm.c_str(), "-samprate", "16000", nullptr);
   if (!impl_->config) throw Error("pocketsphinx: bad configuration (hmm " + o.hmm + ")");
   impl_->ps = ps_init(impl_->config);
   if (!impl_->ps) {
@@ -40,6 +62,7 @@ PocketsphinxRecognizer::PocketsphinxRecognizer(const PocketsphinxOptions& o)
 }
 
 PocketsphinxRecognizer::~PocketsphinxRecognizer() {
+  std::lock_guard<std::mutex> lock(DecoderLifetimeMutex());
   if (impl_->ps) ps_free(impl_->ps);
   if (impl_->config) cmd_ln_free_r(impl_->config);
 }
