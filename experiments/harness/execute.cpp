@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <set>
 #include <unordered_map>
@@ -67,6 +68,14 @@ class LocalJobContext : public JobContext {
 
   using JobContext::Stage;
   Artifact Stage(const StageSpec& spec, const std::function<StageOutput()>& compute) override {
+    if (const std::string* declared = DeclaredStageVersion(spec.name);
+        declared && *declared != spec.code_version)
+      throw Error(StrCat("stage ", spec.name, " requested at code version '", spec.code_version,
+                         "', but its StageVersion declares '", *declared, "'"));
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      versions_[spec.name] = spec.code_version;
+    }
     const std::string key = spec.Key();
     const std::string base = StageBase(cache_, spec.name, key);
     const std::string bin = base + ".bin";
@@ -181,6 +190,14 @@ class LocalJobContext : public JobContext {
         {{"name", spec.name}, {"key", Hex12(key)}, {"seconds", secs}, {"reused", reused}});
   }
 
+ public:
+  // (name, code version) of every stage this job used, for its record (StageVersion).
+  std::map<std::string, std::string> StageVersionsUsed() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return versions_;
+  }
+
+ private:
   const Job& job_;
   std::string cache_;
   std::ofstream* log_;
@@ -191,6 +208,7 @@ class LocalJobContext : public JobContext {
   JobRunInfo* info_;
   InputRecorder* inputs_;
   std::mutex mu_;
+  std::map<std::string, std::string> versions_;
 };
 
 }  // namespace
@@ -275,6 +293,17 @@ bool ReadJobResult(const std::string& path, const std::string& hash, nlohmann::j
             if (why)
               *why = StrCat(key, " '", v.at(0).get<std::string>(), "' now resolves to ", now,
                             ", cached for ", v.at(1).get<std::string>());
+            return false;
+          }
+        }
+      // A stage whose declared code version moved on since the job used it (StageVersion).
+      if (r.contains("stages"))
+        for (const auto& [name, v] : r.at("stages").items()) {
+          const std::string* now = DeclaredStageVersion(name);
+          if (now && *now != v.get<std::string>()) {
+            if (why)
+              *why = StrCat("stage ", name, " is at code version ", *now, ", the job used version ",
+                            v.get<std::string>());
             return false;
           }
         }
@@ -391,6 +420,7 @@ JobRunInfo ExecuteJob(const Experiment& experiment, const Job& job, const std::s
     const std::vector<InputRecord> files = inputs.Sorted();
     if (!files.empty())
       rec["inputs"] = {{"sha256", hashes.SaveManifest(files)}, {"count", files.size()}};
+    if (const auto used = ctx.StageVersionsUsed(); !used.empty()) rec["stages"] = used;
     rec["checksum"] = RecordChecksum(rec);
     WriteFileAtomic(result_path, rec.dump() + "\n", Durability::kDeferred);
     info.inputs = files.size();

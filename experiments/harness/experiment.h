@@ -5,10 +5,10 @@
 
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,6 +44,21 @@ struct StageSpec {
   // Hex SHA-256 of all of the above: the artifact's address in the cache.
   std::string Key() const;
 };
+
+// A stage's name and code version, declared once at namespace scope beside the stage's code:
+//   const StageVersion kNormalsStage{"normals", "1"};
+//   StageSpec spec{kNormalsStage.name, params, inputs, kNormalsStage.version};
+// Every job record lists the (name, code version) of the stages the job used, and a cached job
+// is reused only while each declared stage it used still has that version: bumping a stage's
+// version recomputes the stage *and* every job built on it, not only the stage's own files.
+// A stage used at a version other than its declaration is a programming error (the job fails).
+// Stages without a declaration are recorded but not checked on reuse.
+struct StageVersion {
+  StageVersion(std::string name, std::string version);  // registers; one version per name
+  std::string name, version;
+};
+// The declared version of stage `name`, or nullptr.
+const std::string* DeclaredStageVersion(const std::string& name);
 
 // What a stage's compute function returns: the bytes it produced (hashed and passed downstream)
 // and, apart from them, how long its parts took. Timings live beside the bytes in the cache but
@@ -114,8 +129,9 @@ struct PlotSeries {
         style(std::move(style_)) {}
   std::string label;
   std::vector<double> x, y;
-  std::vector<double> y_err;         // optional error bars (same size as y)
-  std::string style = "linespoints"; // gnuplot style: lines, points, linespoints, boxes, yerrorbars
+  std::vector<double> y_err;  // optional error bars (same size as y)
+  // gnuplot style: lines, points, linespoints, boxes, yerrorbars
+  std::string style = "linespoints";
   // Colour: MethodColor(color_key) (experiments/harness/plot_style.h), the label when empty, so a
   // method has the same colour in every figure of every chapter.
   std::string color_key;
@@ -128,7 +144,7 @@ struct PlotSeries {
   bool in_key = true;  // listed in the legend
 };
 struct Plot {
-  std::string name;   // file stem, e.g. "figure_5_5_relative_repeatability"
+  std::string name;  // file stem, e.g. "figure_5_5_relative_repeatability"
   std::string title;
   std::string xlabel, ylabel;
   bool logx = false, logy = false;
@@ -210,12 +226,12 @@ class Experiment {
 // Registry of experiments by name.
 void RegisterExperiment(std::function<std::unique_ptr<Experiment>()> factory);
 std::unique_ptr<Experiment> CreateExperiment(const std::string& name);  // nullptr if unknown
-std::vector<std::string> ExperimentNames();  // sorted
+std::vector<std::string> ExperimentNames();                             // sorted
 
 // `hribench data NAME --config FILE [--out DIR]`: dataset generators register themselves here.
 struct DataCommandArgs {
-  std::string config_path;  // may be empty (generator defaults)
-  std::string out_dir;      // may be empty (generator decides, under data/)
+  std::string config_path;             // may be empty (generator defaults)
+  std::string out_dir;                 // may be empty (generator decides, under data/)
   std::vector<std::string> overrides;  // key=value
   int threads = 0;
 };
@@ -263,10 +279,9 @@ struct Registrar {
 #define HRIBENCH_CONCAT_INNER(a, b) a##b
 #define HRIBENCH_CONCAT(a, b) HRIBENCH_CONCAT_INNER(a, b)
 // Registers an Experiment subclass with a default constructor.
-#define HRIBENCH_REGISTER_EXPERIMENT(Class)                                           \
+#define HRIBENCH_REGISTER_EXPERIMENT(Class)                                             \
   static ::hribench::exp::internal::Registrar HRIBENCH_CONCAT(hribench_reg_, __LINE__)( \
       [] { ::hribench::exp::RegisterExperiment([] { return std::make_unique<Class>(); }); })
 // Runs arbitrary registration code at static-initialisation time (data commands, benches).
-#define HRIBENCH_REGISTER(code)                                                       \
-  static ::hribench::exp::internal::Registrar HRIBENCH_CONCAT(hribench_reg_, __LINE__)( \
-      [] { code; })
+#define HRIBENCH_REGISTER(code) \
+  static ::hribench::exp::internal::Registrar HRIBENCH_CONCAT(hribench_reg_, __LINE__)([] { code; })

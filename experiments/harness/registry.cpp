@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <mutex>
 
@@ -52,6 +54,28 @@ const char* ParamTypeName(ParamType t) {
       return "list of strings";
   }
   return "?";
+}
+
+namespace {
+std::map<std::string, std::string>& StageVersions() {
+  static std::map<std::string, std::string> m;  // filled by static initialisers, read after main
+  return m;
+}
+}  // namespace
+
+StageVersion::StageVersion(std::string n, std::string v)
+    : name(std::move(n)), version(std::move(v)) {
+  auto [it, inserted] = StageVersions().emplace(name, version);
+  if (!inserted && it->second != version) {
+    std::fprintf(stderr, "hribench: stage '%s' declared with code versions '%s' and '%s'\n",
+                 name.c_str(), it->second.c_str(), version.c_str());
+    std::abort();
+  }
+}
+
+const std::string* DeclaredStageVersion(const std::string& name) {
+  auto it = StageVersions().find(name);
+  return it == StageVersions().end() ? nullptr : &it->second;
 }
 
 std::string StageSpec::Key() const {

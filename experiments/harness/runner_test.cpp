@@ -5,17 +5,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch.hpp>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <thread>
-
-#include <nlohmann/json.hpp>
 
 #include "core/util/fs.h"
 #include "core/util/hash.h"
@@ -138,6 +138,51 @@ TEST_CASE("hribench run: same tables with --jobs 1 and --jobs 2, and a cached re
   REQUIRE(after.size() == 8);
   for (const auto& [key, j] : before)
     CHECK(after.at(key).at("content_hash") == j.at("content_hash"));
+}
+
+TEST_CASE("A cached job is reused only while the stages it used keep their code versions") {
+  TempDir d("hribench-stage-version-test");
+  const auto cfg = WriteConfig(d,
+                               "experiment: toy\nparams:\n  y: 1.5\nsweep:\n  x: [1,2]\n"
+                               "outputs:\n  plots: false\n");
+  const std::string cache = d.path + "/c";
+  REQUIRE(
+      RunHribench("run " + cfg + " --quiet --cache " + cache + " --out " + d.path + "/r1").code ==
+      0);
+  std::vector<std::string> records;
+  for (const auto& e : fs::recursive_directory_iterator(cache + "/jobs"))
+    if (e.is_regular_file() && e.path().extension() == ".json" &&
+        e.path().filename().string()[0] != '.')
+      records.push_back(e.path().string());
+  std::sort(records.begin(), records.end());
+  REQUIRE(records.size() == 2);
+  // Each record names the stages its job used with their code versions.
+  nlohmann::json rec = nlohmann::json::parse(ReadFile(records[0]));
+  REQUIRE(rec.contains("stages"));
+  CHECK(rec.at("stages") == nlohmann::json{{"toy_square", "1"}});
+  // Re-sealed the way the runner seals records (SHA-256 of the record without its checksum).
+  auto seal = [](nlohmann::json r) {
+    r.erase("checksum");
+    const std::string sum = Sha256Hex(r.dump());
+    r["checksum"] = sum;
+    return r.dump() + "\n";
+  };
+  // Record 0 as if made when toy_square was at version 0; record 1 as an older hribench wrote
+  // it (no "stages"): the first is recomputed with the reason, the second reused.
+  rec["stages"]["toy_square"] = "0";
+  WriteFileAtomic(records[0], seal(rec));
+  nlohmann::json old = nlohmann::json::parse(ReadFile(records[1]));
+  old.erase("stages");
+  WriteFileAtomic(records[1], seal(old));
+  testing::RunResult b =
+      RunHribench("run " + cfg + " --cache " + cache + " --out " + d.path + "/r2");
+  REQUIRE(b.code == 0);
+  CHECK_THAT(b.out, Catch::Contains("2 jobs (1 cached, 1 to run)"));
+  CHECK_THAT(b.out,
+             Catch::Contains("stage toy_square is at code version 1, the job used version 0"));
+  CHECK(ReadFile(d.path + "/r1/tables/toy_results.csv") ==
+        ReadFile(d.path + "/r2/tables/toy_results.csv"));
+  CHECK(nlohmann::json::parse(ReadFile(records[0])).at("stages").at("toy_square") == "1");
 }
 
 TEST_CASE("hribench run: --dry-run lists jobs; config errors exit 2 with FILE:LINE:COL") {

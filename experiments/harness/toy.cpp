@@ -21,7 +21,10 @@ namespace hribench::exp {
 namespace {
 
 // The one stage of a toy job: x^2, shared by every job with the same x.
-StageSpec SquareStage(int64_t x) { return {"toy_square", {{"params.x", Value(x)}}, {}, "1"}; }
+const StageVersion kSquareStage{"toy_square", "1"};
+StageSpec SquareStage(int64_t x) {
+  return {kSquareStage.name, {{"params.x", Value(x)}}, {}, kSquareStage.version};
+}
 
 class ToyExperiment : public Experiment {
  public:
