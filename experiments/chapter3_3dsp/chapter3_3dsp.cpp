@@ -66,6 +66,13 @@
 namespace hribench::exp {
 namespace {
 
+// The stages of a 3DSP job, with their code versions (StageVersion: a bump also reruns the jobs
+// that used the stage).
+const StageVersion kSurfaceStage{"3dsp_surface", "2"};
+const StageVersion kGreyStage{"3dsp_grey", "1"};
+const StageVersion kIssStage{"3dsp_iss", "2"};
+const StageVersion kFeatureStage{"3dsp_feature", "2"};
+
 namespace f3 = hribench::features3d;
 using learn::FeatureMatrix;
 using learn::Matrix;
@@ -303,10 +310,10 @@ class FramePipeline {
       return *cloud;
     };
     // 1. surface.
-    StageSpec ss{"3dsp_surface",
+    StageSpec ss{kSurfaceStage.name,
                  {{"voxel", Value(o_.surface_voxel)}, {"normal_radius", Value(o_.normal_radius)}},
                  {file_hash},
-                 "2"};
+                 kSurfaceStage.version};
     const Artifact sa = ctx_.Stage(ss, [&] {
       const PointCloud& c = get_cloud();
       Timer t;
@@ -334,7 +341,8 @@ class FramePipeline {
     out.computed = !sa.reused;
 
     if (want_grey) {
-      StageSpec gs{"3dsp_grey", {{"bins", Value(o_.grey_bins)}}, {file_hash}, "1"};
+      StageSpec gs{
+          kGreyStage.name, {{"bins", Value(o_.grey_bins)}}, {file_hash}, kGreyStage.version};
       const Artifact ga = ctx_.Stage(gs, [&] {
         const PointCloud& c = get_cloud();
         FeatureMatrix g = FeatureMatrix::Zero(1, o_.grey_bins);
@@ -353,10 +361,10 @@ class FramePipeline {
     std::vector<int> iss;
     std::string iss_hash;
     if (kind.rfind("iss_", 0) == 0) {
-      StageSpec is{"3dsp_iss",
+      StageSpec is{kIssStage.name,
                    {{"salient", Value(o_.iss_salient)}, {"non_max", Value(o_.iss_non_max)}},
                    {sa.content_hash},
-                   "2"};
+                   kIssStage.version};
       const Artifact ia = ctx_.Stage(is, [&] {
         Timer t;
         keypoints3d::IssOptions io;
@@ -390,7 +398,7 @@ class FramePipeline {
     if (kind.find("pfh") != std::string::npos || kind == "iss_shot")
       fp["radius"] = Value(o_.local_radius);
     if (kind == "esf") fp["seed"] = Value(static_cast<int64_t>(o_.esf_seed));
-    StageSpec fs{"3dsp_feature", fp, inputs, "2"};
+    StageSpec fs{kFeatureStage.name, fp, inputs, kFeatureStage.version};
     const Artifact fa =
         ctx_.Stage(fs, [&] { return ComputeFeature(f, kind, surf, iss, get_cloud); });
     Unpack(fa.data, &h, &ms);
