@@ -17,6 +17,7 @@ std::string PocketsphinxOptions::Check() const {
   if (!fs::is_directory(hmm))
     return "hmm: '" + hmm + "' is not a folder (package pocketsphinx-en-us)";
   if (!fs::is_regular_file(dict)) return "dict: '" + dict + "' not found";
+  if (!jsgf.empty()) return fs::is_regular_file(jsgf) ? "" : "jsgf: '" + jsgf + "' not found";
   if (!fs::is_regular_file(lm)) return "lm: '" + lm + "' not found";
   return "";
 }
@@ -50,14 +51,18 @@ PocketsphinxRecognizer::PocketsphinxRecognizer(const PocketsphinxOptions& o)
   if (const std::string err = o.Check(); !err.empty()) throw Error("pocketsphinx: " + err);
   DisableSphinxLogOnce();
   std::lock_guard<std::mutex> lock(DecoderLifetimeMutex());
-  impl_->config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", o.hmm.c_str(), "-dict",
-                              o.dict.c_str(), "-lm", o.lm.c_str(), "-samprate", "16000", nullptr);
+  const bool grammar = !o.jsgf.empty();
+  impl_->config =
+      cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", o.hmm.c_str(), "-dict", o.dict.c_str(),
+                  grammar ? "-jsgf" : "-lm", grammar ? o.jsgf.c_str() : o.lm.c_str(), "-samprate",
+                  "16000", nullptr);
   if (!impl_->config) throw Error("pocketsphinx: bad configuration (hmm " + o.hmm + ")");
   impl_->ps = ps_init(impl_->config);
   if (!impl_->ps) {
     cmd_ln_free_r(impl_->config);
-    throw Error("pocketsphinx: could not load the models (lm '" + o.lm + "', dict '" + o.dict +
-                "', hmm '" + o.hmm + "')");
+    throw Error("pocketsphinx: could not load the models (" +
+                (grammar ? "jsgf '" + o.jsgf : "lm '" + o.lm) + "', dict '" + o.dict + "', hmm '" +
+                o.hmm + "')");
   }
 }
 

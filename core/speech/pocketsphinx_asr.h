@@ -17,7 +17,9 @@ struct PocketsphinxOptions {
   std::string hmm = "/usr/share/pocketsphinx/model/en-us/en-us";
   std::string dict = "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict";
   std::string lm = "/usr/share/pocketsphinx/model/en-us/en-us.lm.bin";  // ARPA or binary
-  std::string Check() const;                                            // "" when the files exist
+  // A JSGF grammar file (core/speech/jsgf.h) decoded instead of `lm` when not empty.
+  std::string jsgf;
+  std::string Check() const;  // "" when the files exist
 };
 
 class PocketsphinxRecognizer {
