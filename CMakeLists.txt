@@ -106,6 +106,7 @@ add_subdirectory(core/keypoints3d)
 add_subdirectory(core/speech)
 add_subdirectory(core/registration)
 add_subdirectory(core/semantic)
+add_subdirectory(core/hri)
 add_subdirectory(experiments)
 # Independent reference programs (PCL only, none of core/ or experiments/) and their tests.
 add_subdirectory(tests/reference)
