@@ -24,8 +24,11 @@
 // and model; "ch3_dlc" per pair; "ch3_pca_fold" per fold and "ch3_pca_test"), so a killed run
 // resumes after the last finished evaluation; the job log (flushed per line, with elapsed seconds)
 // shows "descriptor i/42", "combination i/N" and "PCA fold i/10" as they finish.
-// The thesis used online independent SVMs; libsvm's C-SVC is the default classifier and
-// params.classifier = oisvm selects core/learn/oisvm.h.
+// The thesis used online independent SVMs; libsvm's C-SVC is the default classifier,
+// params.classifier = oisvm selects the batch OISVM (core/learn/oisvm.h) and oisvm_online the
+// incremental one (core/learn/oisvm_online.h: frames offered one by one in training order, then
+// Refit), which also learns the training sequences one after the other (stage "ch3_continual",
+// table_continuous_learning; evaluate.h).
 //
 // The steps live in stage modules joined by one options struct (options.h, bound once to the
 // config keys) and one typed result (result.h, the job's JSON record):
@@ -89,7 +92,8 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
   SingleOutcome singles = EvaluateSingles(ctx, o, frames, hist, keys);  // 3-4, Table 3.3
   r.timing_s.distances = singles.distance_s;
   r.timing_s.single = singles.svm_s;
-  const Selection selection = SelectDescriptors(o, hist, singles.results);  // 5, Table 3.4
+  const Selection selection = SelectDescriptors(o, hist, singles.results);       // 5, Table 3.4
+  r.continual = EvaluateContinual(ctx, o, frames, hist, keys, singles.results);  // oisvm_online
 
   phase.Restart();
   DlcEvaluator dlc(ctx, frames, hist, keys);
@@ -117,8 +121,9 @@ json Chapter3Experiment::RunJob(JobContext& ctx) const {
   for (size_t i = 0; i < frames.ntr(); ++i)
     ++r.fold_class_counts[frames.folds[i]][frames.y_train[i]];
   const ClassifierOptions& co = o.classifier;
-  r.classifier = co.oisvm ? StrCat("OISVM (eta ", co.oisvm_options.eta, ", C ", co.svm.c, ")")
-                          : StrCat("libsvm C-SVC (C ", co.svm.c, ")");
+  r.classifier = co.oisvm() ? StrCat(co.online() ? "online " : "", "OISVM (eta ",
+                                     co.oisvm_options.eta, ", C ", co.svm.c, ")")
+                            : StrCat("libsvm C-SVC (C ", co.svm.c, ")");
   r.timing_s.total = total.Seconds();
   return ToJson(r);
 }

@@ -142,5 +142,54 @@ TEST_CASE("chapter3 end to end on a tiny generated sequence set") {
   double best_o = 0;
   for (size_t r = 0; r < o33.rows.size(); ++r) best_o = std::max(best_o, o33.rows[r][4].real);
   CHECK(best_o > 70.0);
+  // The incremental OISVM (issue 19), refitted, has the batch form's basis and margins up to
+  // rounding: the same accuracy tables, under its own stage keys (every evaluation stage is
+  // computed again; none of the batch OISVM's is reused).
+  o.overrides = {"params.depth_source=coded", "params.classifier=oisvm_online"};
+  o.out_dir = tmp + "/run4";
+  REQUIRE(RunLocal(o) == 0);
+  const auto prov4 = nlohmann::json::parse(ReadFile(tmp + "/run4/provenance.json"));
+  int computed_single = 0, continual = 0;
+  for (const auto& st : prov4["job_times"][0]["stages"]) {
+    computed_single += st["name"] == "ch3_single" && !st["reused"].get<bool>();
+    continual += st["name"] == "ch3_continual";
+  }
+  CHECK(computed_single == 28);
+  CHECK(continual == 1);
+  for (const char* t :
+       {"table_3_3_descriptor_cv_accuracy", "table_3_4_selected_descriptors",
+        "table_3_5_same_source_combinations", "table_3_6_different_source_combinations",
+        "table_3_7_3_8_best_results", "figure_3_5_pca_accuracy"}) {
+    INFO(t);
+    CHECK(ReadFile(tmp + "/run3/tables/" + t + ".csv") ==
+          ReadFile(tmp + "/run4/tables/" + t + ".csv"));
+  }
+  // Continual learning: one row per training sequence in dataset.training order, frames growing,
+  // the basis never larger than the frames; after each sequence the refitted online model scores
+  // what the batch OISVM retrained on the same frames scores.
+  const Table cl = ReadCsvTable(tmp + "/run4/tables/table_continuous_learning.csv");
+  REQUIRE(cl.rows.size() == 2);
+  const char* after[2] = {"training1", "training2"};
+  for (size_t r = 0; r < cl.rows.size(); ++r) {
+    INFO("row " << r);
+    CHECK(cl.Format(r, cl.ColumnIndex("after")) == after[r]);
+    const int frames = std::stoi(cl.Format(r, cl.ColumnIndex("frames")));
+    if (r > 0) CHECK(frames > std::stoi(cl.Format(r - 1, cl.ColumnIndex("frames"))));
+    const int basis = std::stoi(cl.Format(r, cl.ColumnIndex("basis")));
+    CHECK(basis >= 1);
+    CHECK(basis <= frames);
+    for (const char* t : {"test1", "test2"}) {
+      INFO(t);
+      CHECK(cl.Format(r, cl.ColumnIndex(StrCat(t, "_refit"))) ==
+            cl.Format(r, cl.ColumnIndex(StrCat(t, "_batch"))));
+      const double online = cl.rows[r][cl.ColumnIndex(StrCat(t, "_online"))].real;
+      CHECK(online >= 0.0);
+      CHECK(online <= 100.0);
+    }
+  }
+  CHECK(std::stoi(cl.Format(cl.rows.size() - 1, cl.ColumnIndex("frames"))) == 48);  // 24 + 24
+  CHECK(std::filesystem::exists(tmp + "/run4/tables/table_continuous_learning_times.csv"));
+  CHECK(!std::filesystem::exists(tmp + "/run3/tables/table_continuous_learning.csv"));
+  CHECK(!std::filesystem::exists(tmp + "/run1/tables/table_continuous_learning.csv"));
   std::filesystem::remove_all(tmp);
 }

@@ -24,12 +24,32 @@ Matrix SliceAsDouble(const FeatureMatrix& m, const std::vector<int>& rows,
 
 }  // namespace
 
+learn::OnlineOisvmOptions OnlineOptions(const ClassifierOptions& co, int threads) {
+  learn::OnlineOisvmOptions o;
+  o.c = co.oisvm_options.c;
+  o.eta = co.oisvm_options.eta;
+  o.max_newton = co.oisvm_options.max_newton;
+  o.threads = threads;  // per-class updates; results do not depend on it
+  return o;
+}
+
+learn::OneVsAllOisvm TrainOnlineOisvm(const Matrix& k_train, const std::vector<int>& y, int classes,
+                                      const ClassifierOptions& co) {
+  learn::OnlineOisvm online(classes, OnlineOptions(co, co.svm.threads));
+  auto kernel = [&](int i, int j) { return k_train(i, j); };
+  for (int label : y) online.Add(label, kernel);
+  online.Refit();
+  return online.ToBatchModel();
+}
+
 TrainedModel TrainedModel::Train(const Matrix& k_train, const std::vector<int>& y, int classes,
                                  const ClassifierOptions& co, double a) {
   TrainedModel m;
-  m.is_oisvm = co.oisvm;
+  m.is_oisvm = co.oisvm();
   m.a = a;
-  if (co.oisvm)
+  if (co.online())
+    m.oisvm = TrainOnlineOisvm(k_train, y, classes, co);
+  else if (co.oisvm())
     m.oisvm = learn::OneVsAllOisvm::Train(k_train, y, classes, co.oisvm_options);
   else
     m.svm = learn::OneVsAllSvm::Train(k_train, y, classes, co.svm);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/learn/oisvm.h"
+#include "core/learn/oisvm_online.h"
 #include "core/learn/svm.h"
 #include "core/learn/types.h"
 #include "experiments/chapter3/options.h"
@@ -36,6 +37,14 @@ struct TrainedModel {
   // Training samples a test sample is compared with: support vectors (union) or the basis.
   std::vector<int> Vectors() const;
 };
+
+// The online OISVM's options from the job's (C, eta, Newton iterations), with `threads`.
+learn::OnlineOisvmOptions OnlineOptions(const ClassifierOptions& co, int threads);
+// params.classifier = oisvm_online: the training frames offered one by one in training order,
+// then Refit, as the batch form's type (same basis and margins as OneVsAllOisvm::Train up to
+// rounding, tested in chapter3_test).
+learn::OneVsAllOisvm TrainOnlineOisvm(const Matrix& k_train, const std::vector<int>& y, int classes,
+                                      const ClassifierOptions& co);
 
 // Trains on the training block of a distance matrix and evaluates on the test rows. Takes the
 // matrices by value and turns them into kernels in place (callers move them in).

@@ -5,7 +5,10 @@
 #include "core/eval/accuracy.h"
 #include "core/eval/imageclef_score.h"
 #include "core/eval/selection.h"
+#include "core/learn/chi2.h"
 #include "core/learn/combination.h"
+#include "core/learn/oisvm_online.h"
+#include "core/learn/serialize.h"
 #include "core/util/hash.h"
 #include "core/util/timer.h"
 
@@ -18,7 +21,7 @@ StageSpec EvalKeys::Spec(const std::string& name, std::vector<std::string> input
                   {"c", Value(co.svm.c)},
                   {"epsilon", Value(co.svm.epsilon)},
                   {"shrinking", Value(co.svm.shrinking)},
-                  {"eta", Value(co.oisvm ? co.oisvm_options.eta : 0.0)},
+                  {"eta", Value(co.oisvm() ? co.oisvm_options.eta : 0.0)},
                   {"max_newton", Value(static_cast<int64_t>(co.oisvm_options.max_newton))}},
                  std::move(input_hashes),
                  "1"};
@@ -209,6 +212,107 @@ std::vector<CombinationResult> EvaluateCombinations(JobContext& ctx, const Chapt
   }
   dlc.DropParent();
   return out;
+}
+
+std::optional<ContinualResult> EvaluateContinual(JobContext& ctx, const Chapter3Options& o,
+                                                 const FrameSet& frames, const Histograms& hist,
+                                                 const EvalKeys& keys,
+                                                 const std::vector<DescriptorResult>& singles) {
+  if (!keys.classifier.online() || singles.empty()) return std::nullopt;
+  const int threads = std::max(1, ctx.threads());
+  size_t best = 0;
+  for (size_t s = 1; s < singles.size(); ++s)
+    if (singles[s].cv_mean > singles[best].cv_mean) best = s;
+  // Training frames are contiguous per sequence, in the order of dataset.training.
+  std::vector<size_t> seq_end;
+  for (size_t i = 0; i < frames.ntr(); ++i) {
+    HRIBENCH_CHECK(i == 0 || frames.train[i].seq_index >= frames.train[i - 1].seq_index);
+    if (i + 1 == frames.ntr() || frames.train[i + 1].seq_index != frames.train[i].seq_index)
+      seq_end.push_back(i + 1);
+  }
+  const size_t nt = frames.tests.size(), steps = seq_end.size(), cols = 2 + 3 * nt;
+  StageSpec spec = keys.Spec("ch3_continual", {hist.hash[best]});
+  spec.params["descriptor"] = Value(hist.specs[best].Name());
+  const Artifact art = ctx.Stage(
+      spec, std::function<StageOutput()>([&] {
+        Matrix k, kt;
+        {
+          const DistPair d = Distances(ctx, hist, best, frames.ntr());
+          k = d.train.cast<double>();
+          kt = d.test.cast<double>();
+        }
+        const double a = learn::MeanPairDistance(k);
+        learn::ExpChi2KernelInPlace(&k, a > 0 ? a : 1.0);
+        learn::ExpChi2KernelInPlace(&kt, a > 0 ? a : 1.0);
+        learn::OnlineOisvm online(frames.classes, OnlineOptions(keys.classifier, threads));
+        auto kernel = [&](int i, int j) { return k(i, j); };
+        auto accuracies = [&](const Matrix& margins, Eigen::Index row, Matrix* table, size_t col0) {
+          Eigen::Index off = 0;
+          for (size_t t = 0; t < nt; ++t) {
+            const auto rows = static_cast<Eigen::Index>(frames.y_test[t].size());
+            (*table)(row, static_cast<Eigen::Index>(col0 + t)) =
+                100.0 *
+                eval::Accuracy(learn::ArgMaxRows(margins.middleRows(off, rows)), frames.y_test[t]);
+            off += rows;
+          }
+        };
+        Matrix table(static_cast<Eigen::Index>(steps), static_cast<Eigen::Index>(cols));
+        StageOutput out;
+        size_t begin = 0;
+        for (size_t q = 0; q < steps; ++q) {
+          const auto row = static_cast<Eigen::Index>(q);
+          Timer tu;
+          for (size_t i = begin; i < seq_end[q]; ++i) online.Add(frames.y_train[i], kernel);
+          out.timings.push_back(tu.Seconds());
+          begin = seq_end[q];
+          table(row, 0) = static_cast<double>(seq_end[q]);
+          table(row, 1) = static_cast<double>(online.basis().size());
+          accuracies(online.Margins(kt), row, &table, 2);
+          learn::OnlineOisvm refitted = online;
+          Timer tr;
+          refitted.Refit();
+          out.timings.push_back(tr.Seconds());
+          accuracies(refitted.Margins(kt), row, &table, 2 + nt);
+          const auto n = static_cast<Eigen::Index>(seq_end[q]);
+          const std::vector<int> y(frames.y_train.begin(), frames.y_train.begin() + n);
+          Timer tb;
+          const learn::OneVsAllOisvm batch = learn::OneVsAllOisvm::Train(
+              k.topLeftCorner(n, n), y, frames.classes, keys.classifier.oisvm_options);
+          out.timings.push_back(tb.Seconds());
+          accuracies(batch.Margins(kt.leftCols(n)), row, &table, 2 + 2 * nt);
+        }
+        out.data = learn::SerializeMatrix(table);
+        return out;
+      }));
+  const Matrix table = learn::DeserializeMatrix(art.data);
+  if (table.rows() != static_cast<Eigen::Index>(steps) ||
+      table.cols() != static_cast<Eigen::Index>(cols))
+    throw Error(StrCat("chapter3: malformed ch3_continual artifact (", table.rows(), " x ",
+                       table.cols(), ", expected ", steps, " x ", cols, ")"));
+  ContinualResult c;
+  c.descriptor = hist.specs[best].Name();
+  for (size_t q = 0; q < steps; ++q) {
+    const auto row = static_cast<Eigen::Index>(q);
+    ContinualStep st;
+    st.after = o.training.at(static_cast<size_t>(frames.train[seq_end[q] - 1].seq_index));
+    st.frames = static_cast<int>(table(row, 0));
+    st.basis = static_cast<int>(table(row, 1));
+    if (art.timings.size() == 3 * steps) {
+      st.update_s = art.timings[3 * q];
+      st.refit_s = art.timings[3 * q + 1];
+      st.batch_retrain_s = art.timings[3 * q + 2];
+    }
+    for (size_t t = 0; t < nt; ++t) {
+      const auto c0 = static_cast<Eigen::Index>(2 + t);
+      st.online.push_back(table(row, c0));
+      st.refit.push_back(table(row, c0 + static_cast<Eigen::Index>(nt)));
+      st.batch.push_back(table(row, c0 + static_cast<Eigen::Index>(2 * nt)));
+    }
+    c.steps.push_back(std::move(st));
+  }
+  ctx.Log(StrCat("continual learning on ", c.descriptor, ": ", steps, " training sequences",
+                 art.reused ? " (cached)" : ""));
+  return c;
 }
 
 }  // namespace hribench::exp::ch3

@@ -4,6 +4,7 @@
 // "ch3_dlc", Tables 3.5-3.8), each with its ImageCLEF score (Fig. 3.8).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -81,5 +82,18 @@ std::vector<CombinationResult> EvaluateCombinations(JobContext& ctx, const Chapt
                                                     const FrameSet& frames, const Histograms& hist,
                                                     const SingleOutcome& singles,
                                                     const Selection& selection, DlcEvaluator& dlc);
+
+// Continual learning (issue 19; only with params.classifier = oisvm_online, else nullopt): the
+// online OISVM of the best single descriptor (highest CV mean) learns the training sequences one
+// after the other (dataset.training order: training1, then 2, then 3), the setting the thesis
+// motivates OISVMs with (3.1). After each sequence (stage "ch3_continual"): the test accuracy of
+// the online coefficients as they are and after Refit, and of the batch OISVM retrained on the
+// sequences so far; the update, refit and retraining seconds are the stage's timings (outside its
+// content hash). The kernel normaliser A is the mean training chi2 over all training sequences,
+// as in every other evaluation (a robot learning online would have to fix it earlier).
+std::optional<ContinualResult> EvaluateContinual(JobContext& ctx, const Chapter3Options& o,
+                                                 const FrameSet& frames, const Histograms& hist,
+                                                 const EvalKeys& keys,
+                                                 const std::vector<DescriptorResult>& singles);
 
 }  // namespace hribench::exp::ch3

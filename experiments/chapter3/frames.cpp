@@ -13,7 +13,7 @@ constexpr auto kEdition = imageclef::Edition::k2012;
 std::vector<FrameRef> LoadSequences(const Chapter3Options& o,
                                     const std::vector<std::string>& names) {
   const bool raw_depth = o.depth_source == DepthSource::kRaw;
-  imageclef::LayoutPatterns patterns = imageclef::DefaultPatterns(kEdition);
+  imageclef::LayoutPatterns patterns = o.layout;
   // Only the depth images used must exist (the real 2012 release has no raw depth).
   (raw_depth ? patterns.depth : patterns.raw_depth) = "";
   std::vector<FrameRef> out;
@@ -32,7 +32,9 @@ std::vector<FrameRef> LoadSequences(const Chapter3Options& o,
       r.path[0] = f.visual_path;
       r.path[1] = raw_depth ? f.raw_depth_path : f.depth_path;
       if (r.path[1].empty())
-        throw Error(StrCat(seq.list_path, ": no ", raw_depth ? "raw " : "", "depth image pattern"));
+        throw Error(StrCat(seq.list_path, ": no ", raw_depth ? "raw " : "",
+                           "depth image pattern (dataset.layout.",
+                           raw_depth ? "raw_depth" : "depth", " is empty)"));
       out.push_back(std::move(r));
     }
   }

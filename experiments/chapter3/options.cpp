@@ -1,6 +1,7 @@
 #include "experiments/chapter3/options.h"
 
 #include "core/util/rng.h"
+#include "experiments/chapter3/layout.h"
 
 namespace hribench::exp::ch3 {
 
@@ -15,6 +16,7 @@ void BindChapter3Options(ParamBinder& b, Chapter3Options* o) {
   b.StrList("dataset.tests", &o->tests, {}, "test sequences (Tables 3.5, 3.6)");
   b.Int("dataset.max_frames", &o->max_frames, 0, {},
         "use at most this many frames per sequence, evenly spaced (0 = all)");
+  BindLayout(b, &o->layout, false);
   b.Enum("params.depth_source", &o->depth_source,
          EnumNames<DepthSource>{{"coded", DepthSource::kCoded}, {"raw", DepthSource::kRaw}},
          "coded: SIFT on the colour-coded depth image as the thesis (grey of the PNG); raw: 16-bit "
@@ -34,10 +36,13 @@ void BindChapter3Options(ParamBinder& b, Chapter3Options* o) {
       EnumNames<image::Division>{
           {"X", image::Division::kX}, {"Y", image::Division::kY}, {"XY", image::Division::kXY}},
       "divisions S");
-  b.Enum("params.classifier", &o->classifier.oisvm,
-         EnumNames<bool>{{"libsvm", false}, {"oisvm", true}},
+  b.Enum("params.classifier", &o->classifier.kind,
+         EnumNames<ClassifierKind>{{"libsvm", ClassifierKind::kLibsvm},
+                                   {"oisvm", ClassifierKind::kOisvm},
+                                   {"oisvm_online", ClassifierKind::kOisvmOnline}},
          "libsvm: C-SVC on the precomputed kernel; oisvm: online independent SVM (thesis 3.1, "
-         "core/learn/oisvm.h)");
+         "core/learn/oisvm.h, batch form); oisvm_online: the same learnt one frame at a time "
+         "(core/learn/oisvm_online.h), then refitted, with the continual-learning table");
   b.Real("params.svm.c", &o->classifier.svm.c, 1e-6, 1e9, "C-SVC cost (also the OISVM's C)");
   b.Real("params.oisvm.eta", &o->classifier.oisvm_options.eta, 1e-9, 1,
          "OISVM independence threshold (kernel units; larger = smaller basis)");
@@ -77,6 +82,7 @@ Chapter3Options Chapter3FromParams(const ParamMap& params, int threads) {
 std::string Chapter3Options::Check() const {
   if (training.empty()) return "dataset.training: no training sequence";
   if (dict_sizes.empty()) return "params.dictionary.sizes: no dictionary size";
+  if (const std::string e = layout.Check(); !e.empty()) return "dataset." + e;
   for (const std::string& e :
        {dsift.Check(), classifier.svm.Check(), classifier.oisvm_options.Check(), folds.Check(),
         selection.Check(), score.Check()})

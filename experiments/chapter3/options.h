@@ -11,6 +11,7 @@
 #include "core/eval/imageclef_score.h"
 #include "core/eval/selection.h"
 #include "core/image/dsift.h"
+#include "core/image/imageclef.h"
 #include "core/image/pyramid.h"
 #include "core/learn/oisvm.h"
 #include "core/learn/svm.h"
@@ -29,13 +30,23 @@ enum class DepthSource {
 };
 std::string DepthSourceToString(DepthSource d);
 
-// Which classifier a job trains (params.classifier): libsvm's C-SVC or the OISVM.
+// Which classifier a job trains (params.classifier): libsvm's C-SVC, the batch OISVM
+// (core/learn/oisvm.h) or the incremental OISVM (core/learn/oisvm_online.h: frames offered one by
+// one in training order, then Refit; the batch form's basis and margins up to rounding).
+enum class ClassifierKind { kLibsvm, kOisvm, kOisvmOnline };
 struct ClassifierOptions {
-  bool oisvm = false;
-  learn::SvmOptions svm;  // svm.c is also the OISVM's C (see Chapter3FromParams)
-  learn::OisvmOptions oisvm_options;
-  // The classifier's name in stage keys: "libsvm" or "oisvm".
-  const char* Name() const { return oisvm ? "oisvm" : "libsvm"; }
+  ClassifierKind kind = ClassifierKind::kLibsvm;
+  learn::SvmOptions svm;              // svm.c is also the OISVM's C (see Chapter3FromParams)
+  learn::OisvmOptions oisvm_options;  // the online form takes c, eta and max_newton from here
+  // Either OISVM form (the model is a learn::OneVsAllOisvm).
+  bool oisvm() const { return kind != ClassifierKind::kLibsvm; }
+  bool online() const { return kind == ClassifierKind::kOisvmOnline; }
+  // The classifier's name in stage keys: "libsvm", "oisvm" or "oisvm_online".
+  const char* Name() const {
+    return kind == ClassifierKind::kOisvmOnline ? "oisvm_online"
+           : kind == ClassifierKind::kOisvm     ? "oisvm"
+                                                : "libsvm";
+  }
 };
 
 struct Chapter3Options {
@@ -48,6 +59,8 @@ struct Chapter3Options {
   std::vector<std::string> tests = {"test1", "test2"};
   // At most this many frames per sequence, evenly spaced (0 = all).
   int max_frames = 0;
+  // dataset.layout.*: file patterns of the copy (layout.h); the 2012 defaults.
+  imageclef::LayoutPatterns layout = imageclef::DefaultPatterns(imageclef::Edition::k2012);
 
   // ---- params.* ----
   DepthSource depth_source = DepthSource::kCoded;

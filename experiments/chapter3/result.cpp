@@ -175,6 +175,19 @@ json ToJson(const Chapter3Result& r) {
                 {"pca", s.pca},
                 {"total", s.total}}}};
   if (!r.classifier.empty()) out["classifier"] = r.classifier;
+  if (r.continual) {  // absent at the defaults: their records are unchanged
+    json steps = json::array();
+    for (const ContinualStep& st : r.continual->steps) {
+      json j = {{"after", st.after},     {"frames", st.frames},
+                {"basis", st.basis},     {"update_s", st.update_s},
+                {"refit_s", st.refit_s}, {"batch_retrain_s", st.batch_retrain_s}};
+      for (size_t t = 0; t < r.tests.size(); ++t)
+        j[r.tests[t]] = {
+            {"online", st.online.at(t)}, {"refit", st.refit.at(t)}, {"batch", st.batch.at(t)}};
+      steps.push_back(j);
+    }
+    out["continual"] = {{"descriptor", r.continual->descriptor}, {"steps", steps}};
+  }
   return out;
 }
 
@@ -202,6 +215,26 @@ Chapter3Result Chapter3ResultFromJson(const json& j) {
   if (j.contains("frame_timings"))
     r.frame_timings = TimingsFromJson(j.at("frame_timings"), r.tests);
   if (j.contains("classifier")) r.classifier = j.at("classifier").get<std::string>();
+  if (j.contains("continual")) {
+    ContinualResult c;
+    c.descriptor = j.at("continual").at("descriptor").get<std::string>();
+    for (const json& s : j.at("continual").at("steps")) {
+      ContinualStep st;
+      st.after = s.at("after").get<std::string>();
+      st.frames = s.at("frames").get<int>();
+      st.basis = s.at("basis").get<int>();
+      st.update_s = s.at("update_s").get<double>();
+      st.refit_s = s.at("refit_s").get<double>();
+      st.batch_retrain_s = s.at("batch_retrain_s").get<double>();
+      for (const auto& n : r.tests) {
+        st.online.push_back(s.at(n).at("online").get<double>());
+        st.refit.push_back(s.at(n).at("refit").get<double>());
+        st.batch.push_back(s.at(n).at("batch").get<double>());
+      }
+      c.steps.push_back(std::move(st));
+    }
+    r.continual = std::move(c);
+  }
   const json& s = j.at("timing_s");
   r.timing_s = {s.at("dictionaries").get<double>(), s.at("words").get<double>(),
                 s.at("distances").get<double>(),    s.at("single").get<double>(),

@@ -92,6 +92,19 @@ struct FrameTimings {
   double load_before = 0, load_after = 0;  // 1-minute load average
 };
 
+// Continual learning (issue 19, params.classifier = oisvm_online): one step per training sequence.
+struct ContinualStep {
+  std::string after;                                      // the training sequence just learnt
+  int frames = 0;                                         // training frames seen so far
+  int basis = 0;                                          // the online OISVM's basis size
+  double update_s = 0, refit_s = 0, batch_retrain_s = 0;  // this machine
+  std::vector<double> online, refit, batch;               // test accuracy (%) per test sequence
+};
+struct ContinualResult {
+  std::string descriptor;  // the best single descriptor (CV mean)
+  std::vector<ContinualStep> steps;
+};
+
 // Seconds per step of the job.
 struct StepSeconds {
   double dictionaries = 0, words = 0, distances = 0, single = 0, combinations = 0,
@@ -109,6 +122,7 @@ struct Chapter3Result {
   std::vector<std::vector<int>> fold_class_counts;  // [fold][category] (Fig. 3.3)
   FrameTimings frame_timings;
   std::string classifier;  // "libsvm C-SVC (C 10)"; empty when the record has none
+  std::optional<ContinualResult> continual;  // "continual" in the record, only with oisvm_online
   StepSeconds timing_s;
 };
 

@@ -95,7 +95,8 @@ TEST_CASE("Chapter3Options: a job's parameters reach the nested fields") {
   p["params.pyramid.divisions"] = Value(Value::List{"XY"});
   p["params.seed"] = Value(7);
   const Chapter3Options o = Chapter3FromParams(p, 1);
-  CHECK(o.classifier.oisvm);
+  CHECK(o.classifier.oisvm());
+  CHECK(!o.classifier.online());
   CHECK(std::string(o.classifier.Name()) == "oisvm");
   CHECK(o.classifier.oisvm_options.c == 2.5);
   CHECK(o.depth_source == DepthSource::kRaw);
@@ -109,7 +110,7 @@ TEST_CASE("Chapter3Options: bad values name the key") {
   ParamMap p = Defaults();
   p["params.classifier"] = Value("rbf");
   CHECK_THROWS_WITH(Chapter3FromParams(p, 1),
-                    "params.classifier: expected one of libsvm, oisvm; got 'rbf'");
+                    "params.classifier: expected one of libsvm, oisvm, oisvm_online; got 'rbf'");
   p = Defaults();
   p["params.dictionary.sizes"] = Value(Value::List{});
   CHECK_THROWS_WITH(Chapter3FromParams(p, 1),

@@ -508,6 +508,49 @@ std::string SelectionOnThesisFinding(const eval::SelectionOptions& so) {
   }
 }
 
+// Continual learning (issue 19; only with params.classifier = oisvm_online): accuracies after
+// each training sequence, and the seconds it took (a timing table: not compared with goldens).
+void ContinualTables(const Chapter3Result& r, AggregateOutput* out) {
+  if (!r.continual) return;
+  const ContinualResult& c = *r.continual;
+  Table ta, tt;
+  ta.name = "table_continuous_learning";
+  ta.title = StrCat(
+      "Continuous learning (not a thesis table): test accuracy (%) of the online OISVM of ",
+      c.descriptor,
+      " after each training sequence (as learnt, after Refit) and of the batch OISVM retrained "
+      "on the sequences so far");
+  tt.name = "table_continuous_learning_times";
+  tt.title =
+      "Continuous learning: seconds to update the online OISVM with a sequence, to refit it, and "
+      "to retrain the batch OISVM on the sequences so far (this machine)";
+  tt.timing = true;
+  ta.columns = {Col("after", 0), Col("frames", 0), Col("basis", 0)};
+  for (const auto& t : r.tests)
+    for (const char* k : {"online", "refit", "batch"}) ta.columns.push_back(Col(StrCat(t, "_", k)));
+  tt.columns = {Col("after", 0), Col("frames", 0), Col("update_s", 3, "s"), Col("refit_s", 3, "s"),
+                Col("batch_retrain_s", 3, "s")};
+  for (const ContinualStep& st : c.steps) {
+    std::vector<Cell> row = {st.after, st.frames, st.basis};
+    for (size_t t = 0; t < r.tests.size(); ++t)
+      for (double v : {st.online.at(t), st.refit.at(t), st.batch.at(t)}) row.push_back(v);
+    ta.AddRow(row);
+    tt.AddRow({st.after, st.frames, st.update_s, st.refit_s, st.batch_retrain_s});
+  }
+  out->tables.push_back(ta);
+  out->tables.push_back(tt);
+  const ContinualStep& last = c.steps.back();
+  std::string acc;
+  for (size_t t = 0; t < r.tests.size(); ++t)
+    acc += StrCat(t ? ", " : "", r.tests[t], " ", c.steps.front().refit.at(t), "% -> ",
+                  last.refit.at(t), "%");
+  out->findings.push_back(StrCat("Continuous learning (", c.descriptor, "): after ", c.steps.size(),
+                                 " training sequences the online OISVM has a "
+                                 "basis of ",
+                                 last.basis, " of ", last.frames, " frames; ", acc,
+                                 " (refitted)."));
+}
+
 }  // namespace
 
 AggregateOutput BuildChapter3Output(const Chapter3Result& r,
@@ -535,6 +578,7 @@ AggregateOutput BuildChapter3Output(const Chapter3Result& r,
   for (size_t ti = 0; ti < r.tests.size(); ++ti) out.plots.push_back(Figure36(r, ti));
   out.plots.push_back(Figure35(r));
   if (!r.tests.empty()) out.tables.push_back(Figure37Table(r, by_id));
+  ContinualTables(r, &out);
   out.findings.push_back(SelectionOnThesisFinding(selection));
   out.findings.push_back(StrCat("Selection kept ", r.selected.size(), " of ", r.descriptors.size(),
                                 " descriptors (thesis: 11 of 42: 4 visual, 7 depth)."));

@@ -33,6 +33,10 @@ struct ParamSpec {
   // A file or folder (kString) relative to the working directory, such as dataset.root: a cached
   // job is reused only while the value still resolves to the same canonical absolute path.
   bool is_path = false;
+  // Left out of the job hash while the value equals default_value: for a key added after jobs
+  // were cached, so jobs at its default keep their hashes (and cached results); any other value
+  // is hashed as usual.
+  bool hash_only_when_set = false;
 };
 
 // A stage request: an expensive intermediate keyed by (name, params, input hashes, code version).

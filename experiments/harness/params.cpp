@@ -71,6 +71,15 @@ ParamSpec ParamBinder::Spec(const std::string& key, ParamType type, Value def,
   return s;
 }
 
+void ParamBinder::HashOnlyWhenSet(const std::string& key) {
+  for (auto& e : entries_)
+    if (e.spec.key == key) {
+      e.spec.hash_only_when_set = true;
+      return;
+    }
+  HRIBENCH_CHECK_MSG(false, "HashOnlyWhenSet: parameter not bound: " + key);
+}
+
 void ParamBinder::Add(ParamSpec spec, std::function<void(const Value&)> set) {
   for (const auto& e : entries_)
     HRIBENCH_CHECK_MSG(e.spec.key != spec.key, "parameter bound twice: " + spec.key);

@@ -100,6 +100,9 @@ class ParamBinder {
     });
   }
 
+  // Marks the bound `key` ParamSpec::hash_only_when_set (a key added after jobs were cached).
+  void HashOnlyWhenSet(const std::string& key);
+
   // The schema, in binding order.
   std::vector<ParamSpec> Specs() const;
   // Fills every bound field from `params` (a job's resolved parameters: every bound key present;

@@ -278,6 +278,11 @@ Plan MakePlan(const std::string& config_path, const std::vector<std::string>& ov
     job.params = plan.base;
     for (size_t i = 0; i < sweep.size(); ++i) job.params[sweep[i].first] = sweep[i].second[idx[i]];
     ParamMap hashed = job.params;
+    for (const ParamSpec& spec : specs) {
+      auto it = hashed.find(spec.key);
+      if (spec.hash_only_when_set && it != hashed.end() && it->second == spec.default_value)
+        hashed.erase(it);
+    }
     hashed["experiment"] = Value(plan.experiment->name());
     job.hash = HashParams(hashed);
     job.seed = HexPrefixToU64(Sha256Hex(job.hash + ":seed"));
