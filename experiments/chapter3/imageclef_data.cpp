@@ -74,6 +74,35 @@ ParamSpec MakeSpec(const std::string& key, ParamType type, Value def, const std:
   return s;
 }
 
+// Command-line overrides as `hribench run` reads them: a string is the text as written (not YAML:
+// "{seq}/rgb_{n}.jpg" is no mapping), a bare word for a list is a one-element list ("a,b": two).
+std::vector<std::string> AsWritten(const std::vector<std::string>& overrides,
+                                   const std::vector<ParamSpec>& specs) {
+  std::vector<std::string> out;
+  for (const std::string& o : overrides) {
+    const size_t eq = o.find('=');
+    const ParamSpec* spec = nullptr;
+    for (const auto& s : specs)
+      if (eq != std::string::npos && s.key == o.substr(0, eq)) spec = &s;
+    if (!spec) {
+      out.push_back(o);  // unknown keys: ResolveFlatConfig names them
+      continue;
+    }
+    std::string v = o.substr(eq + 1);
+    if (spec->type == ParamType::kString || spec->type == ParamType::kEnum) {
+      if (!(v.size() >= 2 && (v.front() == '\'' || v.front() == '"') && v.back() == v.front())) {
+        std::string q = "'";
+        for (char c : v) q += c == '\'' ? std::string("''") : std::string(1, c);
+        v = q + "'";
+      }
+    } else if (spec->type == ParamType::kStringList && (v.empty() || v.front() != '[')) {
+      v = "[" + v + "]";
+    }
+    out.push_back(o.substr(0, eq + 1) + v);
+  }
+  return out;
+}
+
 Value::List Names(std::vector<std::string> names) {
   Value::List l;
   for (auto& n : names) l.push_back(Value(std::move(n)));
@@ -135,10 +164,13 @@ int RunInspect(const DataCommandArgs& args) {
   const ConfigNode node = args.config_path.empty() ? ParseConfigString("{}", "<no config>")
                                                    : LoadConfigFile(args.config_path);
   imageclef::LayoutPatterns layout;
-  ParamMap p = ResolveFlatConfig(node, InspectSpecs(imageclef::Edition::k2012, &layout), overrides);
+  std::vector<ParamSpec> specs = InspectSpecs(imageclef::Edition::k2012, &layout);
+  ParamMap p = ResolveFlatConfig(node, specs, AsWritten(overrides, specs));
   const imageclef::Edition e = imageclef::EditionFromName(p.at("dataset.edition").as_string());
-  if (e == imageclef::Edition::k2013)  // the other keys default to the 2013 sequences, patterns
-    p = ResolveFlatConfig(node, InspectSpecs(e, &layout), overrides);
+  if (e == imageclef::Edition::k2013) {  // the other keys default to the 2013 sequences, patterns
+    specs = InspectSpecs(e, &layout);
+    p = ResolveFlatConfig(node, specs, AsWritten(overrides, specs));
+  }
   ParamBinder b;
   BindLayout(b, &layout, true);
   b.Apply(p);
@@ -248,7 +280,7 @@ int RunScoreCommand(const DataCommandArgs& args) {
   }
   const ConfigNode node = args.config_path.empty() ? ParseConfigString("{}", "<no config>")
                                                    : LoadConfigFile(args.config_path);
-  const ParamMap p = ResolveFlatConfig(node, specs, overrides);
+  const ParamMap p = ResolveFlatConfig(node, specs, AsWritten(overrides, specs));
   const imageclef::Edition e = imageclef::EditionFromName(p.at("score.edition").as_string());
   const std::string run_path = p.at("score.run").as_string();
   const std::string gt_path = p.at("score.ground_truth").as_string();

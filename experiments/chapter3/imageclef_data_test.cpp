@@ -162,7 +162,7 @@ TEST_CASE("data imageclef-inspect: counts per sequence and room beside Tables 2.
                   " dataset.edition=2013 dataset.training=training1 'dataset.tests=[]'");
   CHECK(r.code == 1);  // 2 frames: not the thesis's 891 + ... of Table 2.2
   CHECK_THAT(r.out, Contains("training1: 2 frames"));
-  CHECK_THAT(r.out, Contains("Hall                   1 / 103"));
+  CHECK_THAT(r.out, Contains("Hall" + std::string(23, ' ') + "1 / 103"));
   r = RunHribench("data imageclef-inspect " + e.path + "/nothere");
   CHECK(r.code == 2);
   CHECK_THAT(r.out, Contains("dataset.root: '" + e.path + "/nothere' is not a folder"));

@@ -542,8 +542,8 @@ void ContinualTables(const Chapter3Result& r, AggregateOutput* out) {
   const ContinualStep& last = c.steps.back();
   std::string acc;
   for (size_t t = 0; t < r.tests.size(); ++t)
-    acc += StrCat(t ? ", " : "", r.tests[t], " ", c.steps.front().refit.at(t), "% -> ",
-                  last.refit.at(t), "%");
+    acc += StrCat(t ? ", " : "", r.tests[t], " ", FormatReal(c.steps.front().refit.at(t), 1),
+                  "% -> ", FormatReal(last.refit.at(t), 1), "%");
   out->findings.push_back(StrCat("Continuous learning (", c.descriptor, "): after ", c.steps.size(),
                                  " training sequences the online OISVM has a "
                                  "basis of ",
