@@ -165,8 +165,9 @@ TEST_CASE("chapter3 end to end on a tiny generated sequence set") {
           ReadFile(tmp + "/run4/tables/" + t + ".csv"));
   }
   // Continual learning: one row per training sequence in dataset.training order, frames growing,
-  // the basis never larger than the frames; after each sequence the refitted online model scores
-  // what the batch OISVM retrained on the same frames scores.
+  // the basis never larger than the frames and equal to that of the batch OISVM retrained on the
+  // same frames; after each sequence the refitted online model scores what that batch OISVM
+  // scores.
   const Table cl = ReadCsvTable(tmp + "/run4/tables/table_continuous_learning.csv");
   REQUIRE(cl.rows.size() == 2);
   const char* after[2] = {"training1", "training2"};
@@ -178,6 +179,7 @@ TEST_CASE("chapter3 end to end on a tiny generated sequence set") {
     const int basis = std::stoi(cl.Format(r, cl.ColumnIndex("basis")));
     CHECK(basis >= 1);
     CHECK(basis <= frames);
+    CHECK(basis == std::stoi(cl.Format(r, cl.ColumnIndex("batch_basis"))));
     for (const char* t : {"test1", "test2"}) {
       INFO(t);
       CHECK(cl.Format(r, cl.ColumnIndex(StrCat(t, "_refit"))) ==

@@ -230,9 +230,11 @@ std::optional<ContinualResult> EvaluateContinual(JobContext& ctx, const Chapter3
     if (i + 1 == frames.ntr() || frames.train[i + 1].seq_index != frames.train[i].seq_index)
       seq_end.push_back(i + 1);
   }
-  const size_t nt = frames.tests.size(), steps = seq_end.size(), cols = 2 + 3 * nt;
+  const size_t nt = frames.tests.size(), steps = seq_end.size(), cols = 3 + 3 * nt;
   StageSpec spec = keys.Spec("ch3_continual", {hist.hash[best]});
   spec.params["descriptor"] = Value(hist.specs[best].Name());
+  // 2: with the batch basis column (version 1, branch issue-19's, held the times in the data).
+  spec.code_version = "2";
   const Artifact art = ctx.Stage(
       spec, std::function<StageOutput()>([&] {
         Matrix k, kt;
@@ -267,19 +269,20 @@ std::optional<ContinualResult> EvaluateContinual(JobContext& ctx, const Chapter3
           begin = seq_end[q];
           table(row, 0) = static_cast<double>(seq_end[q]);
           table(row, 1) = static_cast<double>(online.basis().size());
-          accuracies(online.Margins(kt), row, &table, 2);
+          accuracies(online.Margins(kt), row, &table, 3);
           learn::OnlineOisvm refitted = online;
           Timer tr;
           refitted.Refit();
           out.timings.push_back(tr.Seconds());
-          accuracies(refitted.Margins(kt), row, &table, 2 + nt);
+          accuracies(refitted.Margins(kt), row, &table, 3 + nt);
           const auto n = static_cast<Eigen::Index>(seq_end[q]);
           const std::vector<int> y(frames.y_train.begin(), frames.y_train.begin() + n);
           Timer tb;
           const learn::OneVsAllOisvm batch = learn::OneVsAllOisvm::Train(
               k.topLeftCorner(n, n), y, frames.classes, keys.classifier.oisvm_options);
           out.timings.push_back(tb.Seconds());
-          accuracies(batch.Margins(kt.leftCols(n)), row, &table, 2 + 2 * nt);
+          table(row, 2) = static_cast<double>(batch.basis().size());
+          accuracies(batch.Margins(kt.leftCols(n)), row, &table, 3 + 2 * nt);
         }
         out.data = learn::SerializeMatrix(table);
         return out;
@@ -297,13 +300,14 @@ std::optional<ContinualResult> EvaluateContinual(JobContext& ctx, const Chapter3
     st.after = o.training.at(static_cast<size_t>(frames.train[seq_end[q] - 1].seq_index));
     st.frames = static_cast<int>(table(row, 0));
     st.basis = static_cast<int>(table(row, 1));
+    st.batch_basis = static_cast<int>(table(row, 2));
     if (art.timings.size() == 3 * steps) {
       st.update_s = art.timings[3 * q];
       st.refit_s = art.timings[3 * q + 1];
       st.batch_retrain_s = art.timings[3 * q + 2];
     }
     for (size_t t = 0; t < nt; ++t) {
-      const auto c0 = static_cast<Eigen::Index>(2 + t);
+      const auto c0 = static_cast<Eigen::Index>(3 + t);
       st.online.push_back(table(row, c0));
       st.refit.push_back(table(row, c0 + static_cast<Eigen::Index>(nt)));
       st.batch.push_back(table(row, c0 + static_cast<Eigen::Index>(2 * nt)));

@@ -178,9 +178,13 @@ json ToJson(const Chapter3Result& r) {
   if (r.continual) {  // absent at the defaults: their records are unchanged
     json steps = json::array();
     for (const ContinualStep& st : r.continual->steps) {
-      json j = {{"after", st.after},     {"frames", st.frames},
-                {"basis", st.basis},     {"update_s", st.update_s},
-                {"refit_s", st.refit_s}, {"batch_retrain_s", st.batch_retrain_s}};
+      json j = {{"after", st.after},
+                {"frames", st.frames},
+                {"basis", st.basis},
+                {"batch_basis", st.batch_basis},
+                {"update_s", st.update_s},
+                {"refit_s", st.refit_s},
+                {"batch_retrain_s", st.batch_retrain_s}};
       for (size_t t = 0; t < r.tests.size(); ++t)
         j[r.tests[t]] = {
             {"online", st.online.at(t)}, {"refit", st.refit.at(t)}, {"batch", st.batch.at(t)}};
@@ -223,6 +227,8 @@ Chapter3Result Chapter3ResultFromJson(const json& j) {
       st.after = s.at("after").get<std::string>();
       st.frames = s.at("frames").get<int>();
       st.basis = s.at("basis").get<int>();
+      // Records of branch issue-19's first hookup lack it (-1: shown empty).
+      st.batch_basis = s.contains("batch_basis") ? s.at("batch_basis").get<int>() : -1;
       st.update_s = s.at("update_s").get<double>();
       st.refit_s = s.at("refit_s").get<double>();
       st.batch_retrain_s = s.at("batch_retrain_s").get<double>();

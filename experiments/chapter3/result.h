@@ -94,9 +94,10 @@ struct FrameTimings {
 
 // Continual learning (issue 19, params.classifier = oisvm_online): one step per training sequence.
 struct ContinualStep {
-  std::string after;                                      // the training sequence just learnt
-  int frames = 0;                                         // training frames seen so far
-  int basis = 0;                                          // the online OISVM's basis size
+  std::string after;    // the training sequence just learnt
+  int frames = 0;       // training frames seen so far
+  int basis = 0;        // the online OISVM's basis size
+  int batch_basis = 0;  // the batch OISVM's, retrained on the same frames (-1: not recorded)
   double update_s = 0, refit_s = 0, batch_retrain_s = 0;  // this machine
   std::vector<double> online, refit, batch;               // test accuracy (%) per test sequence
 };

@@ -160,6 +160,27 @@ TEST_CASE("Chapter3Result: JSON -> struct -> JSON is lossless, also through text
   CHECK_FALSE(back.frame_timings.measured);
 }
 
+TEST_CASE("Chapter3Result: the continual-learning steps (oisvm_online) round-trip") {
+  Chapter3Result r = Example();
+  CHECK_FALSE(ToJson(r).contains("continual"));  // absent at the defaults
+  ContinualResult c;
+  c.descriptor = "visual |D|=50 L=1 S=Y";
+  c.steps.push_back(
+      {"training1", 29, 29, 29, 0.001, 0.0, 0.0, {58.5, 12.25}, {58.5, 12.5}, {58.5, 12.5}});
+  c.steps.push_back(
+      {"training2", 58, 40, 40, 0.005, 0.25, 0.002, {65.5, 61.5}, {66.0, 61.5}, {66.0, 61.5}});
+  r.continual = c;
+  const json j = ToJson(r);
+  CHECK(j["continual"]["steps"][1]["test1"] ==
+        json{{"online", 65.5}, {"refit", 66.0}, {"batch", 66.0}});
+  CHECK(j["continual"]["steps"][1]["batch_basis"] == 40);
+  const Chapter3Result back = Chapter3ResultFromJson(json::parse(j.dump()));
+  REQUIRE(back.continual);
+  CHECK(back.continual->steps.size() == 2);
+  CHECK(back.continual->steps[0].online == std::vector<double>{58.5, 12.25});
+  CHECK(ToJson(back) == j);
+}
+
 TEST_CASE("Chapter3Result: a record missing a key is an error, not a default") {
   json j = ToJson(Example());
   j["descriptors"][0].erase("cv_mean");

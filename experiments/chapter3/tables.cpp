@@ -525,13 +525,14 @@ void ContinualTables(const Chapter3Result& r, AggregateOutput* out) {
       "Continuous learning: seconds to update the online OISVM with a sequence, to refit it, and "
       "to retrain the batch OISVM on the sequences so far (this machine)";
   tt.timing = true;
-  ta.columns = {Col("after", 0), Col("frames", 0), Col("basis", 0)};
+  ta.columns = {Col("after", 0), Col("frames", 0), Col("basis", 0), Col("batch_basis", 0)};
   for (const auto& t : r.tests)
     for (const char* k : {"online", "refit", "batch"}) ta.columns.push_back(Col(StrCat(t, "_", k)));
   tt.columns = {Col("after", 0), Col("frames", 0), Col("update_s", 3, "s"), Col("refit_s", 3, "s"),
                 Col("batch_retrain_s", 3, "s")};
   for (const ContinualStep& st : c.steps) {
-    std::vector<Cell> row = {st.after, st.frames, st.basis};
+    std::vector<Cell> row = {st.after, st.frames, st.basis,
+                             st.batch_basis >= 0 ? Cell(st.batch_basis) : Cell::Empty()};
     for (size_t t = 0; t < r.tests.size(); ++t)
       for (double v : {st.online.at(t), st.refit.at(t), st.batch.at(t)}) row.push_back(v);
     ta.AddRow(row);
