@@ -7,6 +7,10 @@
 #include "core/learn/serialize.h"
 
 namespace hribench::exp::ch3 {
+
+namespace {
+const StageVersion kDistStage{"ch3_dist", "1"};
+}  // namespace
 namespace {
 
 using learn::FeatureMatrix;
@@ -32,11 +36,11 @@ DistPair UnpackDist(const std::string& s) {
 DistPair Distances(JobContext& ctx, const Histograms& h, size_t s, size_t ntr) {
   const int threads = std::max(1, ctx.threads());
   // The histogram rows are training frames then test frames; ntr fixes the split.
-  StageSpec spec{"ch3_dist",
+  StageSpec spec{kDistStage.name,
                  {{"descriptor", Value(h.specs[s].Name())},
                   {"train_frames", Value(static_cast<int64_t>(ntr))}},
                  {},
-                 "1"};
+                 kDistStage.version};
   spec.input_hashes.push_back(h.hash[s]);
   const Artifact a = ctx.Stage(spec, [&] {
     const FeatureMatrix b = h.Block(s);

@@ -14,9 +14,17 @@
 
 namespace hribench::exp::ch3 {
 
-StageSpec EvalKeys::Spec(const std::string& name, std::vector<std::string> input_hashes) const {
+namespace {
+// The evaluation stages and their code versions (StageVersion). ch3_continual is at 2: version 1
+// (branch issue-19's) held its times in the data.
+const StageVersion kSingleStage{"ch3_single", "1"};
+const StageVersion kDlcStage{"ch3_dlc", "1"};
+const StageVersion kContinualStage{"ch3_continual", "2"};
+}  // namespace
+
+StageSpec EvalKeys::Spec(const StageVersion& stage, std::vector<std::string> input_hashes) const {
   const ClassifierOptions& co = classifier;
-  StageSpec spec{name,
+  StageSpec spec{stage.name,
                  {{"classifier", Value(co.Name())},
                   {"c", Value(co.svm.c)},
                   {"epsilon", Value(co.svm.epsilon)},
@@ -24,7 +32,7 @@ StageSpec EvalKeys::Spec(const std::string& name, std::vector<std::string> input
                   {"eta", Value(co.oisvm() ? co.oisvm_options.eta : 0.0)},
                   {"max_newton", Value(static_cast<int64_t>(co.oisvm_options.max_newton))}},
                  std::move(input_hashes),
-                 "1"};
+                 stage.version};
   spec.input_hashes.push_back(inputs);
   return spec;
 }
@@ -68,7 +76,7 @@ SingleOutcome EvaluateSingles(JobContext& ctx, const Chapter3Options& o, const F
   for (size_t s = 0; s < specs.size(); ++s) {
     phase.Restart();
     // Stage "ch3_single": fold accuracies, test margins and the model trained on training1-3.
-    StageSpec spec = keys.Spec("ch3_single", {hist.hash[s]});
+    StageSpec spec = keys.Spec(kSingleStage, {hist.hash[s]});
     spec.params["descriptor"] = Value(specs[s].Name());
     double secs_dist = 0;
     const Artifact art = ctx.Stage(spec, [&] {
@@ -150,7 +158,7 @@ const DistPair& DlcEvaluator::Parent(size_t a) {
 void DlcEvaluator::DropParent() { parent_ = DistPair(), held_ = hist_.specs.size(); }
 
 std::vector<Evaluation> DlcEvaluator::Evaluate(size_t a, size_t b, TrainedModel* model) {
-  StageSpec spec = keys_.Spec("ch3_dlc", {hist_.hash[a], hist_.hash[b]});
+  StageSpec spec = keys_.Spec(kDlcStage, {hist_.hash[a], hist_.hash[b]});
   spec.params["a"] = Value(hist_.specs[a].Name());
   spec.params["b"] = Value(hist_.specs[b].Name());
   const Artifact art = ctx_.Stage(spec, [&] {
@@ -231,10 +239,8 @@ std::optional<ContinualResult> EvaluateContinual(JobContext& ctx, const Chapter3
       seq_end.push_back(i + 1);
   }
   const size_t nt = frames.tests.size(), steps = seq_end.size(), cols = 3 + 3 * nt;
-  StageSpec spec = keys.Spec("ch3_continual", {hist.hash[best]});
+  StageSpec spec = keys.Spec(kContinualStage, {hist.hash[best]});
   spec.params["descriptor"] = Value(hist.specs[best].Name());
-  // 2: with the batch basis column (version 1, branch issue-19's, held the times in the data).
-  spec.code_version = "2";
   const Artifact art = ctx.Stage(
       spec, std::function<StageOutput()>([&] {
         Matrix k, kt;

@@ -24,7 +24,7 @@ namespace hribench::exp::ch3 {
 struct EvalKeys {
   ClassifierOptions classifier;
   std::string inputs;
-  StageSpec Spec(const std::string& name, std::vector<std::string> input_hashes) const;
+  StageSpec Spec(const StageVersion& stage, std::vector<std::string> input_hashes) const;
 };
 EvalKeys MakeEvalKeys(const Chapter3Options& o, const FrameSet& frames);
 

@@ -9,6 +9,11 @@
 #include "core/util/parallel.h"
 
 namespace hribench::exp::ch3 {
+
+namespace {
+const StageVersion kPcaFoldStage{"ch3_pca_fold", "1"};
+const StageVersion kPcaTestStage{"ch3_pca_test", "1"};
+}  // namespace
 namespace {
 
 // Accuracy per test block of the Gaussian-kernel SVM on the first k PCA components.
@@ -74,8 +79,8 @@ std::vector<PcaResult> EvaluatePca(JobContext& ctx, const Chapter3Options& o,
   // Keyed by the histograms of all 42 descriptors and the dimensions.
   std::string all_hist;
   for (const auto& h : hist.hash) all_hist += h;
-  auto pca_spec = [&](const std::string& name) {
-    StageSpec spec = keys.Spec(name, {Sha256Hex(all_hist)});
+  auto pca_spec = [&](const StageVersion& stage) {
+    StageSpec spec = keys.Spec(stage, {Sha256Hex(all_hist)});
     std::string dv;
     for (int k : dims) dv += StrCat(dv.empty() ? "" : ",", k);
     spec.params["dims"] = Value(dv);
@@ -83,13 +88,13 @@ std::vector<PcaResult> EvaluatePca(JobContext& ctx, const Chapter3Options& o,
   };
   // Cross-validation: PCA fitted on the training folds only.
   std::vector<std::vector<double>> cv(dims.size(), std::vector<double>(nf));
-  const StageSpec fold_spec = pca_spec("ch3_pca_fold");
+  const StageSpec fold_spec = pca_spec(kPcaFoldStage);
   ParallelFor(static_cast<size_t>(nf), threads, [&](size_t f) {
     const std::vector<double> accs = PcaFold(ctx, frames, keys, fold_spec, ctr, dims, f, nf);
     for (size_t k = 0; k < dims.size(); ++k) cv[k][f] = accs[k];
   });
   const size_t nt = frames.tests.size();
-  const Artifact test_art = ctx.Stage(pca_spec("ch3_pca_test"), [&] {
+  const Artifact test_art = ctx.Stage(pca_spec(kPcaTestStage), [&] {
     learn::PcaOptions po;
     po.components = *std::max_element(dims.begin(), dims.end());
     const learn::Pca pca = learn::Pca::Fit(ctr, po);

@@ -12,6 +12,12 @@
 #include "core/util/rng.h"
 
 namespace hribench::exp::ch3 {
+
+namespace {
+const StageVersion kDictSamplesStage{"ch3_dict_samples", "1"};
+const StageVersion kDictStage{"ch3_dict", "1"};
+const StageVersion kWordsStage{"ch3_words", "1"};
+}  // namespace
 namespace {
 
 using learn::FeatureMatrix;
@@ -55,7 +61,7 @@ Artifact SampleDescriptors(JobContext& ctx, const Chapter3Options& o, const Fram
                            int threads) {
   const size_t ntr = frames.ntr();
   const uint64_t seed = static_cast<uint64_t>(o.seed);
-  StageSpec base{"ch3_dict_samples", DsiftStageParams(o), {}, "1"};
+  StageSpec base{kDictSamplesStage.name, DsiftStageParams(o), {}, kDictSamplesStage.version};
   base.params["type"] = Value(kTypes[t]);
   base.params["samples"] = Value(o.dict_samples);
   base.params["seed"] = Value(o.seed);
@@ -101,7 +107,8 @@ Dictionaries BuildDictionaries(JobContext& ctx, const Chapter3Options& o, const 
     const Artifact sample = SampleDescriptors(ctx, o, frames, t, threads);
     const FeatureMatrix pool = learn::DeserializeFeatureMatrix(sample.data);
     for (int d : o.dict_sizes) {
-      StageSpec spec{"ch3_dict", {{"size", Value(d)}}, {sample.content_hash}, "1"};
+      StageSpec spec{
+          kDictStage.name, {{"size", Value(d)}}, {sample.content_hash}, kDictStage.version};
       const Artifact a = ctx.Stage(spec, [&] {
         image::DictionaryOptions dopt;
         dopt.size = d;
@@ -130,7 +137,10 @@ Histograms ComputeHistograms(JobContext& ctx, const Chapter3Options& o, const Fr
   const std::string dict_key[2] = {Sha256Hex(dicts.keys[0]), Sha256Hex(dicts.keys[1])};
   ParallelFor(frames.all.size(), threads, [&](size_t i) {
     for (int t = 0; t < 2; ++t) {
-      StageSpec spec{"ch3_words", dsift_params, {frames.file_hash[i][t], dict_key[t]}, "1"};
+      StageSpec spec{kWordsStage.name,
+                     dsift_params,
+                     {frames.file_hash[i][t], dict_key[t]},
+                     kWordsStage.version};
       spec.params["type"] = Value(kTypes[t]);
       const Artifact a = ctx.Stage(spec, [&] {
         const image::DenseSift ds =
