@@ -40,6 +40,13 @@ std::vector<ParamSpec> BenchmarkLayoutParams() {
   return out;
 }
 
+void BindBenchmarkLayoutParams(ParamBinder& b, ParamMap* values) {
+  for (ParamSpec& p : BenchmarkLayoutParams()) {
+    const std::string key = p.key;
+    b.Custom(std::move(p), [values, key](const Value& v) { (*values)[key] = v; });
+  }
+}
+
 void ApplyBenchmarkLayoutParams(const ParamMap& params, cloud::BenchmarkLayout* layout) {
   using K = cloud::BenchmarkLayoutField::Kind;
   for (const cloud::BenchmarkLayoutField& f : cloud::BenchmarkLayoutFields()) {

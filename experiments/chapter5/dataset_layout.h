@@ -17,12 +17,18 @@
 
 #include "core/cloud/benchmark.h"
 #include "experiments/harness/experiment.h"
+#include "experiments/harness/params.h"
 #include "experiments/harness/value.h"
 
 namespace hribench::exp {
 
 // One ParamSpec per cloud::BenchmarkLayoutField, keyed "dataset.layout.<name>".
 std::vector<ParamSpec> BenchmarkLayoutParams();
+
+// Binds every spec of BenchmarkLayoutParams() (ParamBinder::Custom: the defaults stay those of
+// cloud::BenchmarkLayoutFields()); Apply() stores each checked value in `values` under its key,
+// for ApplyBenchmarkLayoutParams.
+void BindBenchmarkLayoutParams(ParamBinder& b, ParamMap* values);
 
 // Sets every layout field from resolved params (defaults filled in, as JobContext::params() or
 // ResolveFlatConfig give them) and patterns.field_prefix = "dataset.layout.". Throws

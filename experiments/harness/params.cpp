@@ -59,6 +59,25 @@ void CheckScalar(const ParamSpec& s, ParamType t, const Value& v) {
   }
 }
 
+// Throws hribench::Error naming the key unless `v` has the spec's type and is within its range /
+// choices (each element of a list).
+void CheckFits(const ParamSpec& s, const Value& v) {
+  const ParamType t = ElementType(s);
+  const std::string want =
+      std::string(s.type == ParamType::kInt ? "an " : "a ") + ParamTypeName(s.type);
+  if (IsList(s.type)) {
+    if (!v.is_list()) throw Error(StrCat(s.key, ": expected ", want, ", got ", v.ToString()));
+    for (const Value& x : v.as_list()) {
+      if (!ScalarFits(x, t))
+        throw Error(StrCat(s.key, ": expected ", want, ", got element ", x.ToString()));
+      CheckScalar(s, t, x);
+    }
+  } else {
+    if (!ScalarFits(v, t)) throw Error(StrCat(s.key, ": expected ", want, ", got ", v.ToString()));
+    CheckScalar(s, t, v);
+  }
+}
+
 }  // namespace
 
 ParamSpec ParamBinder::Spec(const std::string& key, ParamType type, Value def,
@@ -98,6 +117,18 @@ void ParamBinder::Path(const std::string& key, std::string* field, const std::st
   ParamSpec s = Spec(key, ParamType::kString, Value(*field), doc);
   s.is_path = true;
   Add(std::move(s), [field](const Value& v) { *field = v.as_string(); });
+}
+
+void ParamBinder::RequiredPath(const std::string& key, std::string* field, const std::string& doc) {
+  ParamSpec s = Spec(key, ParamType::kString, Value(), doc);
+  s.is_path = true;
+  Add(std::move(s), [field](const Value& v) { *field = v.as_string(); });
+}
+
+void ParamBinder::Custom(ParamSpec spec, std::function<void(const Value&)> set) {
+  // A default the spec itself would reject is a programming error of the table it came from.
+  if (!spec.default_value.is_null()) CheckFits(spec, spec.default_value);
+  Add(std::move(spec), std::move(set));
 }
 
 void ParamBinder::Choice(const std::string& key, std::string* field,
@@ -143,23 +174,8 @@ void ParamBinder::Apply(const ParamMap& params) const {
     const ParamSpec& s = e.spec;
     const auto it = params.find(s.key);
     if (it == params.end()) throw Error(s.key + ": missing from the job's parameters");
-    const Value& v = it->second;
-    const ParamType t = ElementType(s);
-    const std::string want =
-        std::string(s.type == ParamType::kInt ? "an " : "a ") + ParamTypeName(s.type);
-    if (IsList(s.type)) {
-      if (!v.is_list()) throw Error(StrCat(s.key, ": expected ", want, ", got ", v.ToString()));
-      for (const Value& x : v.as_list()) {
-        if (!ScalarFits(x, t))
-          throw Error(StrCat(s.key, ": expected ", want, ", got element ", x.ToString()));
-        CheckScalar(s, t, x);
-      }
-    } else {
-      if (!ScalarFits(v, t))
-        throw Error(StrCat(s.key, ": expected ", want, ", got ", v.ToString()));
-      CheckScalar(s, t, v);
-    }
-    e.set(v);
+    CheckFits(s, it->second);
+    e.set(it->second);
   }
 }
 

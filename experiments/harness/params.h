@@ -55,6 +55,8 @@ class ParamBinder {
   // A file or folder (ParamSpec::is_path): cached jobs are reused only while it resolves to the
   // same canonical path.
   void Path(const std::string& key, std::string* field, const std::string& doc);
+  // A required file or folder: no default (null in the schema; the config must set it).
+  void RequiredPath(const std::string& key, std::string* field, const std::string& doc);
   // A string limited to `choices` (ParamType::kEnum), for fields that stay strings.
   void Choice(const std::string& key, std::string* field, std::vector<std::string> choices,
               const std::string& doc);
@@ -99,6 +101,12 @@ class ParamBinder {
       for (const Value& e : v.as_list()) field->push_back(ValueOf(key, e.as_string(), names));
     });
   }
+
+  // A spec made elsewhere (from a table of fields in core/, such as cloud::BenchmarkLayoutFields,
+  // which states its defaults itself): bound as given, checked by Apply() like the others; `set`
+  // receives the checked value. Prefer the typed binders above; this is for specs that a shared
+  // table already defines, so their defaults are not stated twice.
+  void Custom(ParamSpec spec, std::function<void(const Value&)> set);
 
   // The schema, in binding order.
   std::vector<ParamSpec> Specs() const;

@@ -210,3 +210,57 @@ TEST_CASE("A failed Apply names the first bad key in binding order") {
     CHECK(std::string(e.what()).find("params.steps") == 0);
   }
 }
+
+TEST_CASE("RequiredPath has no default, is a path, and Apply sets it") {
+  std::string root = "ignored";
+  ParamBinder b;
+  b.RequiredPath("dataset.root", &root, "root");
+  const auto s = b.Specs();
+  REQUIRE(s.size() == 1);
+  CHECK(s[0].default_value.is_null());
+  CHECK(s[0].is_path);
+  CHECK(s[0].type == ParamType::kString);
+  b.Apply({{"dataset.root", Value("data/a")}});
+  CHECK(root == "data/a");
+  CHECK_THROWS_WITH(b.Apply({}), "dataset.root: missing from the job's parameters");
+  CHECK_THROWS_WITH(b.Apply({{"dataset.root", Value(3)}}),
+                    "dataset.root: expected a string, got 3");
+}
+
+TEST_CASE("Custom binds a spec as given and checks values and its default against it") {
+  ParamSpec p;
+  p.key = "dataset.layout.min_overlap";
+  p.type = ParamType::kReal;
+  p.default_value = Value(0.02);
+  p.min = 0.0;
+  p.max = 1.0;
+  p.doc = "overlap";
+  Value got;
+  ParamBinder b;
+  b.Custom(p, [&](const Value& v) { got = v; });
+  const auto s = b.Specs();
+  REQUIRE(s.size() == 1);
+  CHECK(s[0].key == p.key);
+  CHECK(s[0].default_value == Value(0.02));
+  CHECK(*s[0].max == 1.0);
+  CHECK(s[0].doc == "overlap");
+  b.Apply({{p.key, Value(0.5)}});
+  CHECK(got == Value(0.5));
+  CHECK_THROWS_WITH(b.Apply({{p.key, Value(2.0)}}),
+                    "dataset.layout.min_overlap: value 2.0 out of range [0.0..1.0]");
+  // A default outside the spec's own range is refused when bound.
+  p.default_value = Value(5.0);
+  ParamBinder bad;
+  CHECK_THROWS_WITH(bad.Custom(p, [](const Value&) {}),
+                    "dataset.layout.min_overlap: value 5.0 out of range [0.0..1.0]");
+  // Enum choices are checked like Choice()'s.
+  ParamSpec e;
+  e.key = "dataset.layout.mode";
+  e.type = ParamType::kEnum;
+  e.default_value = Value("hribench");
+  e.choices = {"hribench", "patterns"};
+  ParamBinder be;
+  be.Custom(e, [](const Value&) {});
+  CHECK_THROWS_WITH(be.Apply({{e.key, Value("x")}}),
+                    "dataset.layout.mode: expected one of hribench, patterns; got 'x'");
+}
