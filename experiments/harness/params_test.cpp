@@ -247,12 +247,12 @@ TEST_CASE("Custom binds a spec as given and checks values and its default agains
   b.Apply({{p.key, Value(0.5)}});
   CHECK(got == Value(0.5));
   CHECK_THROWS_WITH(b.Apply({{p.key, Value(2.0)}}),
-                    "dataset.layout.min_overlap: value 2.0 out of range [0.0..1.0]");
+                    "dataset.layout.min_overlap: value 2 out of range [0..1]");
   // A default outside the spec's own range is refused when bound.
   p.default_value = Value(5.0);
   ParamBinder bad;
   CHECK_THROWS_WITH(bad.Custom(p, [](const Value&) {}),
-                    "dataset.layout.min_overlap: value 5.0 out of range [0.0..1.0]");
+                    "dataset.layout.min_overlap: value 5 out of range [0..1]");
   // Enum choices are checked like Choice()'s.
   ParamSpec e;
   e.key = "dataset.layout.mode";
