@@ -27,6 +27,7 @@
 #include "core/util/hash.h"
 #include "core/util/timer.h"
 #include "experiments/harness/experiment.h"
+#include "experiments/harness/params.h"
 
 namespace hribench::exp {
 namespace {
@@ -39,19 +40,87 @@ constexpr const char* kSimulated =
     "SIMULATED data: VLP-16 scans ray cast by `hribench data inlida` (the real InLiDa is not "
     "available).";
 
-pp::DetectorOptions DetectorFrom(const JobContext& c) {
-  pp::DetectorOptions o;
-  o.background.voxel_size = c.Real("params.detector.voxel_size");
-  o.background.min_hits = static_cast<int>(c.Int("params.detector.min_hits"));
-  o.background.dilation = static_cast<int>(c.Int("params.detector.dilation"));
-  o.outlier_radius = c.Real("params.detector.outlier_radius");
-  o.outlier_min_neighbors = static_cast<int>(c.Int("params.detector.outlier_min_neighbors"));
-  o.clustering = pp::ParseClusteringMode(c.Str("params.clustering"));
-  o.cluster_tolerance = c.Real("params.detector.cluster_tolerance");
-  o.min_cluster_points = static_cast<int>(c.Int("params.detector.min_cluster_points"));
-  o.max_cluster_points = static_cast<int>(c.Int("params.detector.max_cluster_points"));
-  o.robot_radius = c.Real("params.detector.robot_radius");
-  if (auto e = o.Check(); !e.empty()) throw ConfigError("params.detector." + e);
+// The options of a job, bound once to the config keys (experiments/harness/params.h); the
+// defaults are those of core/people's option structs, except where the experiment sets its own.
+struct Chapter7Options {
+  std::string root;  // required
+  int sequence = 1;
+  std::string tracker = "nn";
+  std::string clustering = "ground2d";  // detector.clustering is set from it
+  int background_frames = 10;
+  pp::DetectorOptions detector;
+  pp::NearestNeighbourOptions nn;
+  pp::KalmanOptions kalman;
+  pp::MotMetricsOptions eval{0.5, 1.0};  // max_distance, hota_zero_distance
+  int min_gt_points = 1;
+};
+
+// The keys, ranges and docs are those of the schema before the binder: `hribench list`, the
+// canonical defaults and so every job hash depend on them, byte for byte.
+void BindChapter7Options(ParamBinder& b, Chapter7Options* o) {
+  pp::DetectorOptions& d = o->detector;
+  b.RequiredStr("dataset.root", &o->root,
+                "folder written by `hribench data inlida` (sequence_<k>/ inside)");
+  b.Int("dataset.sequence", &o->sequence, 1, 6, "Table 7.1 sequence (1..6)");
+  b.Choice("params.tracker", &o->tracker, pp::TrackerKindNames(),
+           "nn: the thesis's nearest-neighbour tracker; kalman: CV Kalman + Hungarian baseline");
+  b.Choice("params.clustering", &o->clustering, pp::ClusteringModeNames(),
+           "ground2d: the thesis's ground-plane clustering; 3d: the ablation");
+  b.Int("params.background_frames", &o->background_frames, 1, 100000,
+        "agent-free scans that build the background model (the first N of background/)");
+  b.Real("params.detector.voxel_size", &d.background.voxel_size, 0.01, 2.0,
+         "m, background voxel edge");
+  b.Int("params.detector.min_hits", &d.background.min_hits, 1, 100000,
+        "background scans that must hit a voxel");
+  b.Int("params.detector.dilation", &d.background.dilation, 0, 5,
+        "voxels of margin around the background");
+  b.Real("params.detector.outlier_radius", &d.outlier_radius, 0.01, 5.0,
+         "m, outlier neighbourhood radius");
+  b.Int("params.detector.outlier_min_neighbors", &d.outlier_min_neighbors, 0, 1000,
+        "neighbours a foreground return needs to be kept");
+  b.Real("params.detector.cluster_tolerance", &d.cluster_tolerance, 0.01, 5.0,
+         "m, Euclidean clustering distance (thesis 7.2.1 step 2)");
+  b.Int("params.detector.min_cluster_points", &d.min_cluster_points, 1, 1000000,
+        "smallest cluster that is a detection");
+  b.Int("params.detector.max_cluster_points", &d.max_cluster_points, 1, 10000000,
+        "largest cluster that is a detection");
+  b.Real("params.detector.robot_radius", &d.robot_radius, 0.0, 5.0,
+         "m, clusters this close to the robot pose are the robot (thesis 7.2.1)");
+  b.Real("params.nn.gate", &o->nn.gate, 0.01, 10.0,
+         "m, nearest-neighbour distance threshold between consecutive frames");
+  b.Int("params.nn.max_missed", &o->nn.max_missed, 0, 1000,
+        "frames a nearest-neighbour track survives undetected");
+  b.Real("params.kalman.accel_sigma", &o->kalman.accel_sigma, 0.001, 100.0,
+         "m/s^2, CV model white-noise acceleration");
+  b.Real("params.kalman.measurement_sigma", &o->kalman.measurement_sigma, 0.001, 10.0,
+         "m, centroid noise");
+  b.Real("params.kalman.gate", &o->kalman.gate, 0.01, 10.0, "m, predicted-to-detection gate");
+  b.Int("params.kalman.min_hits", &o->kalman.min_hits, 1, 100, "hits for birth");
+  b.Int("params.kalman.max_missed", &o->kalman.max_missed, 0, 1000, "misses for death");
+  b.Real("params.eval.max_distance", &o->eval.max_distance, 0.01, 10.0,
+         "m, a track is a match of a person within this ground-plane distance (CLEAR-MOT, IDF1)");
+  b.Real("params.eval.hota_zero_distance", &o->eval.hota_zero_distance, 0.01, 10.0,
+         "m, HOTA similarity max(0, 1 - d / this)");
+  b.Int("params.eval.min_gt_points", &o->min_gt_points, 0, 100000,
+        "people with fewer returns are not in the evaluated ground truth (not perceived)");
+}
+
+// The bound values of a job's resolved parameters (what aggregation reads of a job).
+Chapter7Options BoundChapter7Options(const ParamMap& params) {
+  Chapter7Options o;
+  ParamBinder b;
+  BindChapter7Options(b, &o);
+  b.Apply(params);
+  return o;
+}
+
+// The options of a job's resolved parameters, checked. Throws ConfigError naming the key.
+Chapter7Options Chapter7FromParams(const ParamMap& params) {
+  Chapter7Options o = BoundChapter7Options(params);
+  o.detector.clustering = pp::ParseClusteringMode(o.clustering);
+  if (auto e = o.detector.Check(); !e.empty()) throw ConfigError("params.detector." + e);
+  if (auto e = o.nn.Check(); !e.empty()) throw ConfigError("params." + e);
+  if (auto e = o.kalman.Check(); !e.empty()) throw ConfigError("params." + e);
   return o;
 }
 
@@ -94,82 +163,20 @@ class Chapter7 : public Experiment {
   }
 
   std::vector<ParamSpec> params() const override {
-    std::vector<ParamSpec> s;
-    const auto add = [&](const char* key, ParamType t, Value def, std::optional<double> lo,
-                         std::optional<double> hi, const char* doc,
-                         std::vector<std::string> choices = {}) {
-      ParamSpec p;
-      p.key = key;
-      p.type = t;
-      p.default_value = std::move(def);
-      p.min = lo;
-      p.max = hi;
-      p.doc = doc;
-      p.choices = std::move(choices);
-      s.push_back(std::move(p));
-    };
-    const pp::DetectorOptions d;
-    const pp::NearestNeighbourOptions n;
-    const pp::KalmanOptions k;
-    add("dataset.root", ParamType::kString, Value(), {}, {},
-        "folder written by `hribench data inlida` (sequence_<k>/ inside)");
-    add("dataset.sequence", ParamType::kInt, Value(1), 1, 6, "Table 7.1 sequence (1..6)");
-    add("params.tracker", ParamType::kEnum, Value("nn"), {}, {},
-        "nn: the thesis's nearest-neighbour tracker; kalman: CV Kalman + Hungarian baseline",
-        pp::TrackerKindNames());
-    add("params.clustering", ParamType::kEnum, Value("ground2d"), {}, {},
-        "ground2d: the thesis's ground-plane clustering; 3d: the ablation",
-        pp::ClusteringModeNames());
-    add("params.background_frames", ParamType::kInt, Value(10), 1, 100000,
-        "agent-free scans that build the background model (the first N of background/)");
-    add("params.detector.voxel_size", ParamType::kReal, Value(d.background.voxel_size), 0.01, 2.0,
-        "m, background voxel edge");
-    add("params.detector.min_hits", ParamType::kInt, Value(d.background.min_hits), 1, 100000,
-        "background scans that must hit a voxel");
-    add("params.detector.dilation", ParamType::kInt, Value(d.background.dilation), 0, 5,
-        "voxels of margin around the background");
-    add("params.detector.outlier_radius", ParamType::kReal, Value(d.outlier_radius), 0.01, 5.0,
-        "m, outlier neighbourhood radius");
-    add("params.detector.outlier_min_neighbors", ParamType::kInt, Value(d.outlier_min_neighbors), 0,
-        1000, "neighbours a foreground return needs to be kept");
-    add("params.detector.cluster_tolerance", ParamType::kReal, Value(d.cluster_tolerance), 0.01,
-        5.0, "m, Euclidean clustering distance (thesis 7.2.1 step 2)");
-    add("params.detector.min_cluster_points", ParamType::kInt, Value(d.min_cluster_points), 1,
-        1000000, "smallest cluster that is a detection");
-    add("params.detector.max_cluster_points", ParamType::kInt, Value(d.max_cluster_points), 1,
-        10000000, "largest cluster that is a detection");
-    add("params.detector.robot_radius", ParamType::kReal, Value(d.robot_radius), 0.0, 5.0,
-        "m, clusters this close to the robot pose are the robot (thesis 7.2.1)");
-    add("params.nn.gate", ParamType::kReal, Value(n.gate), 0.01, 10.0,
-        "m, nearest-neighbour distance threshold between consecutive frames");
-    add("params.nn.max_missed", ParamType::kInt, Value(n.max_missed), 0, 1000,
-        "frames a nearest-neighbour track survives undetected");
-    add("params.kalman.accel_sigma", ParamType::kReal, Value(k.accel_sigma), 0.001, 100.0,
-        "m/s^2, CV model white-noise acceleration");
-    add("params.kalman.measurement_sigma", ParamType::kReal, Value(k.measurement_sigma), 0.001,
-        10.0, "m, centroid noise");
-    add("params.kalman.gate", ParamType::kReal, Value(k.gate), 0.01, 10.0,
-        "m, predicted-to-detection gate");
-    add("params.kalman.min_hits", ParamType::kInt, Value(k.min_hits), 1, 100, "hits for birth");
-    add("params.kalman.max_missed", ParamType::kInt, Value(k.max_missed), 0, 1000,
-        "misses for death");
-    add("params.eval.max_distance", ParamType::kReal, Value(0.5), 0.01, 10.0,
-        "m, a track is a match of a person within this ground-plane distance (CLEAR-MOT, IDF1)");
-    add("params.eval.hota_zero_distance", ParamType::kReal, Value(1.0), 0.01, 10.0,
-        "m, HOTA similarity max(0, 1 - d / this)");
-    add("params.eval.min_gt_points", ParamType::kInt, Value(1), 0, 100000,
-        "people with fewer returns are not in the evaluated ground truth (not perceived)");
-    return s;
+    Chapter7Options o;
+    ParamBinder b;
+    BindChapter7Options(b, &o);
+    return b.Specs();
   }
 
   json RunJob(JobContext& ctx) const override {
-    const std::string root = ctx.Str("dataset.root");
-    const int seq_id = static_cast<int>(ctx.Int("dataset.sequence"));
+    const Chapter7Options o = Chapter7FromParams(ctx.params());
+    const std::string& root = o.root;
+    const int seq_id = o.sequence;
     const std::string dir = (fs::path(root) / StrCat("sequence_", seq_id)).string();
     const synth::InlidaSequence seq = synth::ReadInlidaSequence(dir);
-    const pp::DetectorOptions det = DetectorFrom(ctx);
-    const int bg_frames =
-        std::min(static_cast<int>(ctx.Int("params.background_frames")), seq.background_frames);
+    const pp::DetectorOptions& det = o.detector;
+    const int bg_frames = std::min(o.background_frames, seq.background_frames);
     if (bg_frames < 1) throw Error(StrCat(dir, "/background: no background scans"));
     const double dt = seq.elapsed_s / seq.frames;
 
@@ -222,25 +229,11 @@ class Chapter7 : public Experiment {
                      " skipped: ", f.at("error").get<std::string>()));
 
     // --- tracking.
-    const pp::TrackerKind kind = pp::ParseTrackerKind(ctx.Str("params.tracker"));
-    pp::NearestNeighbourOptions no;
-    no.gate = ctx.Real("params.nn.gate");
-    no.max_missed = static_cast<int>(ctx.Int("params.nn.max_missed"));
-    pp::KalmanOptions ko;
-    ko.accel_sigma = ctx.Real("params.kalman.accel_sigma");
-    ko.measurement_sigma = ctx.Real("params.kalman.measurement_sigma");
-    ko.gate = ctx.Real("params.kalman.gate");
-    ko.min_hits = static_cast<int>(ctx.Int("params.kalman.min_hits"));
-    ko.max_missed = static_cast<int>(ctx.Int("params.kalman.max_missed"));
-    if (auto e = no.Check(); !e.empty()) throw ConfigError("params." + e);
-    if (auto e = ko.Check(); !e.empty()) throw ConfigError("params." + e);
-    pp::NearestNeighbourTracker nn(no);
-    pp::KalmanTracker kf(ko);
-    pp::MotMetricsOptions mo;
-    mo.max_distance = ctx.Real("params.eval.max_distance");
-    mo.hota_zero_distance = ctx.Real("params.eval.hota_zero_distance");
-    pp::MotAccumulator tracks(mo), detections(mo);
-    const int min_pts = static_cast<int>(ctx.Int("params.eval.min_gt_points"));
+    const pp::TrackerKind kind = pp::ParseTrackerKind(o.tracker);
+    pp::NearestNeighbourTracker nn(o.nn);
+    pp::KalmanTracker kf(o.kalman);
+    pp::MotAccumulator tracks(o.eval), detections(o.eval);
+    const int min_pts = o.min_gt_points;
     double track_ms = 0;
     int evaluated = 0;
     long det_count = 0;
@@ -431,9 +424,10 @@ AggregateOutput Chapter7::Aggregate(const std::vector<JobOutcome>& jobs) const {
   std::map<std::pair<int, std::string>, std::map<std::string, json>> grid;
   int failed = 0;
   for (const auto& j : jobs) {
-    const int seq = static_cast<int>(j.params.at("dataset.sequence").as_int());
-    const std::string tr = j.params.at("params.tracker").as_string();
-    const std::string cl = j.params.at("params.clustering").as_string();
+    const Chapter7Options o = BoundChapter7Options(j.params);
+    const int seq = o.sequence;
+    const std::string& tr = o.tracker;
+    const std::string& cl = o.clustering;
     if (!j.ok) {
       ++failed;
       std::vector<Cell> row = {Cell(seq), Cell(""), Cell(tr), Cell(cl)};

@@ -119,6 +119,11 @@ void ParamBinder::Path(const std::string& key, std::string* field, const std::st
   Add(std::move(s), [field](const Value& v) { *field = v.as_string(); });
 }
 
+void ParamBinder::RequiredStr(const std::string& key, std::string* field, const std::string& doc) {
+  Add(Spec(key, ParamType::kString, Value(), doc),
+      [field](const Value& v) { *field = v.as_string(); });
+}
+
 void ParamBinder::RequiredPath(const std::string& key, std::string* field, const std::string& doc) {
   ParamSpec s = Spec(key, ParamType::kString, Value(), doc);
   s.is_path = true;

@@ -55,6 +55,8 @@ class ParamBinder {
   // A file or folder (ParamSpec::is_path): cached jobs are reused only while it resolves to the
   // same canonical path.
   void Path(const std::string& key, std::string* field, const std::string& doc);
+  // A required string: no default (null in the schema; the config must set it).
+  void RequiredStr(const std::string& key, std::string* field, const std::string& doc);
   // A required file or folder: no default (null in the schema; the config must set it).
   void RequiredPath(const std::string& key, std::string* field, const std::string& doc);
   // A string limited to `choices` (ParamType::kEnum), for fields that stay strings.

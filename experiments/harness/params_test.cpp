@@ -227,6 +227,19 @@ TEST_CASE("RequiredPath has no default, is a path, and Apply sets it") {
                     "dataset.root: expected a string, got 3");
 }
 
+TEST_CASE("RequiredStr has no default and is not a path") {
+  std::string name;
+  ParamBinder b;
+  b.RequiredStr("dataset.name", &name, "name");
+  const auto s = b.Specs();
+  REQUIRE(s.size() == 1);
+  CHECK(s[0].default_value.is_null());
+  CHECK(!s[0].is_path);
+  b.Apply({{"dataset.name", Value("x")}});
+  CHECK(name == "x");
+  CHECK_THROWS_WITH(b.Apply({}), "dataset.name: missing from the job's parameters");
+}
+
 TEST_CASE("Custom binds a spec as given and checks values and its default against it") {
   ParamSpec p;
   p.key = "dataset.layout.min_overlap";
