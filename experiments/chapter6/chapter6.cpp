@@ -25,6 +25,7 @@
 #include "core/util/timer.h"
 #include "experiments/harness/experiment.h"
 #include "experiments/harness/home.h"
+#include "experiments/harness/params.h"
 
 namespace hribench::exp {
 namespace {
@@ -42,11 +43,72 @@ std::string AsrLabel(const std::string& asr) {
   if (asr == "gold") return "Gold";
   return asr == "ps_generic" ? "pocketsphinx, generic en-us LM" : "pocketsphinx, domain trigram LM";
 }
-std::string AsrRowLabel(const ParamMap& p) {
-  const std::string asr = p.at("params.asr").as_string();
-  if (asr == "gold") return "Gold";
-  return StrCat(AsrLabel(asr), " [", p.at("dataset.voice").as_string(), ", ",
-                p.at("dataset.condition").as_string(), "]");
+
+// The options of a job, bound once to the config keys (experiments/harness/params.h).
+struct Chapter6Options {
+  std::string root = "third_party/huric/en";
+  std::string corpus = "RC";
+  int64_t max_utterances = 0;
+  std::string speech_manifest = "data/speech/manifest.tsv";
+  std::string voice = "flite:slt";
+  std::string condition = "clean";
+  std::vector<std::string> train_subsets = HuricSubsets();
+  std::string asr = "gold";
+  std::string nlu = "ursus";
+  UrsusOptions ursus;  // its defaults are the parser's
+  int64_t code_version = 1;
+  int64_t timing_repeats = 20;
+};
+
+// The keys, ranges and docs are those of the schema before the binder: `hribench list`, the
+// canonical defaults and so every job hash depend on them, byte for byte.
+void BindChapter6Options(ParamBinder& b, Chapter6Options* o) {
+  b.Str("dataset.root", &o->root,
+        "HuRIC 2.1 English folder (one sub-folder of .hrc files per subset)");
+  b.Choice("dataset.corpus", &o->corpus, {"RC", "GG", "S4R"},
+           "thesis corpus tested: RC <- Robocup, GG <- Simpleset, S4R <- S4R (Table 6.1)");
+  b.Int("dataset.max_utterances", &o->max_utterances, 0, 1e9,
+        "test on the first N used commands of the corpus (0: all)");
+  b.Str("dataset.speech_manifest", &o->speech_manifest,
+        "audio of the commands (hribench data speech); ASR jobs only");
+  b.Str("dataset.voice", &o->voice,
+        "synthetic voice of the audio decoded (a manifest voice); ASR jobs only");
+  b.Str("dataset.condition", &o->condition, "clean or snrN (a manifest condition); ASR jobs only");
+  b.StrList("params.train_subsets", &o->train_subsets, HuricSubsets(),
+            "subsets the parser's lexicons are estimated on; the tested corpus's subset is always "
+            "left out (leave-one-subset-out)");
+  b.Choice("params.asr", &o->asr, kAsr,
+           "transcription source: gold = the corpus's transcriptions (Table 6.3, row Gold); "
+           "ps_generic / ps_domain = pocketsphinx with its generic en-us LM / a trigram LM of the "
+           "training subsets' commands (stand-ins for the thesis's Google, IBM, Bing)");
+  b.Choice("params.nlu", &o->nlu, kNlu,
+           "ursus: our URSUS-style rule parser (6.2.2); floor: every lexicon verb -> its frame");
+  b.Real("params.ursus.attach_threshold", &o->ursus.attach_threshold, 0.0, 1.0,
+         "P(attach) above which a chunk extends the previous argument");
+  b.Real("params.ursus.smoothing", &o->ursus.smoothing, 1e-6, 100.0,
+         "Laplace pseudo-count of the parser's distributions");
+  b.Bool("params.ursus.disambiguate", &o->ursus.disambiguate,
+         "choose the action of an ambiguous verb from its arguments (rule 4)");
+  b.Bool("params.ursus.thesis_seed_verbs", &o->ursus.thesis_seed_verbs,
+         "add the verbs of the thesis's 6.1 examples to the verb lexicon");
+  b.Int("params.code_version", &o->code_version, 1, 1000000,
+        "part of every job's hash: bumped when the reader, parser or scoring change their "
+        "output, so cached job results are recomputed");
+  b.Int("params.timing_repeats", &o->timing_repeats, 1, 100000,
+        "parses of the test set timed for the per-utterance time (timing table only)");
+}
+
+Chapter6Options Chapter6FromParams(const ParamMap& params) {
+  Chapter6Options o;
+  ParamBinder b;
+  BindChapter6Options(b, &o);
+  b.Apply(params);
+  return o;
+}
+
+std::string AsrRowLabel(const Chapter6Options& o) {
+  if (o.asr == "gold") return "Gold";
+  return StrCat(AsrLabel(o.asr), " [", o.voice, ", ", o.condition, "]");
 }
 
 // One line of a `hribench data speech` manifest.
@@ -93,134 +155,25 @@ class Chapter6Experiment : public Experiment {
            "(Tables 6.1, 6.3)";
   }
   std::vector<ParamSpec> params() const override {
-    using L = std::vector<Value>;
-    L subsets;
-    for (const auto& s : HuricSubsets()) subsets.push_back(Value(s));
-    return {
-        {"dataset.root",
-         ParamType::kString,
-         Value("third_party/huric/en"),
-         {},
-         {},
-         {},
-         "HuRIC 2.1 English folder (one sub-folder of .hrc files per subset)"},
-        {"dataset.corpus",
-         ParamType::kEnum,
-         Value("RC"),
-         {},
-         {},
-         {"RC", "GG", "S4R"},
-         "thesis corpus tested: RC <- Robocup, GG <- Simpleset, S4R <- S4R (Table 6.1)"},
-        {"dataset.max_utterances",
-         ParamType::kInt,
-         Value(0),
-         0,
-         1e9,
-         {},
-         "test on the first N used commands of the corpus (0: all)"},
-        {"dataset.speech_manifest",
-         ParamType::kString,
-         Value("data/speech/manifest.tsv"),
-         {},
-         {},
-         {},
-         "audio of the commands (hribench data speech); ASR jobs only"},
-        {"dataset.voice",
-         ParamType::kString,
-         Value("flite:slt"),
-         {},
-         {},
-         {},
-         "synthetic voice of the audio decoded (a manifest voice); ASR jobs only"},
-        {"dataset.condition",
-         ParamType::kString,
-         Value("clean"),
-         {},
-         {},
-         {},
-         "clean or snrN (a manifest condition); ASR jobs only"},
-        {"params.train_subsets",
-         ParamType::kStringList,
-         Value(subsets),
-         {},
-         {},
-         HuricSubsets(),
-         "subsets the parser's lexicons are estimated on; the tested corpus's subset is always "
-         "left out (leave-one-subset-out)"},
-        {"params.asr",
-         ParamType::kEnum,
-         Value("gold"),
-         {},
-         {},
-         kAsr,
-         "transcription source: gold = the corpus's transcriptions (Table 6.3, row Gold); "
-         "ps_generic / ps_domain = pocketsphinx with its generic en-us LM / a trigram LM of the "
-         "training subsets' commands (stand-ins for the thesis's Google, IBM, Bing)"},
-        {"params.nlu",
-         ParamType::kEnum,
-         Value("ursus"),
-         {},
-         {},
-         kNlu,
-         "ursus: our URSUS-style rule parser (6.2.2); floor: every lexicon verb -> its frame"},
-        {"params.ursus.attach_threshold",
-         ParamType::kReal,
-         Value(0.5),
-         0.0,
-         1.0,
-         {},
-         "P(attach) above which a chunk extends the previous argument"},
-        {"params.ursus.smoothing",
-         ParamType::kReal,
-         Value(0.5),
-         1e-6,
-         100.0,
-         {},
-         "Laplace pseudo-count of the parser's distributions"},
-        {"params.ursus.disambiguate",
-         ParamType::kBool,
-         Value(true),
-         {},
-         {},
-         {},
-         "choose the action of an ambiguous verb from its arguments (rule 4)"},
-        {"params.ursus.thesis_seed_verbs",
-         ParamType::kBool,
-         Value(true),
-         {},
-         {},
-         {},
-         "add the verbs of the thesis's 6.1 examples to the verb lexicon"},
-        {"params.code_version",
-         ParamType::kInt,
-         Value(1),
-         1,
-         1000000,
-         {},
-         "part of every job's hash: bumped when the reader, parser or scoring change their "
-         "output, so cached job results are recomputed"},
-        {"params.timing_repeats",
-         ParamType::kInt,
-         Value(20),
-         1,
-         100000,
-         {},
-         "parses of the test set timed for the per-utterance time (timing table only)"},
-    };
+    Chapter6Options o;
+    ParamBinder b;
+    BindChapter6Options(b, &o);
+    return b.Specs();
   }
 
   nlohmann::json RunJob(JobContext& ctx) const override {
-    const std::string root = ResolveDataPath(ctx.Str("dataset.root"));
+    const Chapter6Options o = Chapter6FromParams(ctx.params());
+    const std::string root = ResolveDataPath(o.root);
     if (!fs::is_directory(root))
-      throw Error(StrCat("dataset.root: '", ctx.Str("dataset.root"),
+      throw Error(StrCat("dataset.root: '", o.root,
                          "' is not a folder (expected HuRIC 2.1's English folder, with one "
                          "sub-folder of .hrc files per subset: Robocup/, S4R/, Simpleset/, ...)"));
-    const ThesisCorpus& corpus = FindThesisCorpus(ctx.Str("dataset.corpus"));
-    const std::string nlu = ctx.Str("params.nlu");
-    const std::string asr = ctx.Str("params.asr");
+    const ThesisCorpus& corpus = FindThesisCorpus(o.corpus);
+    const std::string& nlu = o.nlu;
+    const std::string& asr = o.asr;
     std::vector<HuricCommand> train;
     std::vector<std::string> trained_on;
-    for (const auto& s : ctx.StrList("params.train_subsets")) {
+    for (const auto& s : o.train_subsets) {
       if (s == corpus.subset) continue;
       trained_on.push_back(s);
       for (auto& c : ReadHuricSubset(root, s)) train.push_back(std::move(c));
@@ -228,18 +181,14 @@ class Chapter6Experiment : public Experiment {
     const std::vector<HuricCommand> all = ReadHuricSubset(root, corpus.subset);
     const CorpusStats stats = ComputeCorpusStats(all);
     std::vector<const HuricCommand*> test;
-    const auto max_utt = static_cast<size_t>(ctx.Int("dataset.max_utterances"));
+    const auto max_utt = static_cast<size_t>(o.max_utterances);
     for (const auto& c : all)
       if (!GoldCfr(c).empty() && (max_utt == 0 || test.size() < max_utt)) test.push_back(&c);
     ctx.Log(StrCat(corpus.name, " <- ", corpus.subset, ": ", stats.commands, " commands, ",
                    stats.used, " used, testing ", test.size(), "; training on ", train.size(),
                    " commands of ", trained_on.size(), " subsets"));
 
-    UrsusOptions uo;
-    uo.attach_threshold = ctx.Real("params.ursus.attach_threshold");
-    uo.smoothing = ctx.Real("params.ursus.smoothing");
-    uo.disambiguate = ctx.Bool("params.ursus.disambiguate");
-    uo.thesis_seed_verbs = ctx.Bool("params.ursus.thesis_seed_verbs");
+    const UrsusOptions& uo = o.ursus;
     if (const std::string err = uo.Check(); !err.empty()) throw ConfigError("params.ursus." + err);
     UrsusParser ursus(uo);
     VerbFloor floor;
@@ -261,7 +210,7 @@ class Chapter6Experiment : public Experiment {
     if (asr == "gold") {
       for (const HuricCommand* c : test) hyps.push_back(c->Words());
     } else {
-      std::tie(hyps, audio_s, decode_s) = Decode(ctx, corpus, test, train, asr);
+      std::tie(hyps, audio_s, decode_s) = Decode(ctx, o, corpus, test, train);
       for (size_t i = 0; i < test.size(); ++i) wer.Add(test[i]->Words(), hyps[i]);
       ctx.Log(StrCat(AsrLabel(asr), ": ", wer.Summary(), "; real-time factor ",
                      audio_s > 0 ? decode_s / audio_s : 0.0));
@@ -278,13 +227,11 @@ class Chapter6Experiment : public Experiment {
       listing += c->id + "\t" + c->sentence + "\t" + h + "\t" + FormatCfr(gold) + "\t" +
                  FormatCfr(sys) + "\n";
     }
-    const std::string tag = asr == "gold" ? asr
-                                          : StrCat(asr, "-", ctx.Str("dataset.voice"), "-",
-                                                   ctx.Str("dataset.condition"));
+    const std::string tag = asr == "gold" ? asr : StrCat(asr, "-", o.voice, "-", o.condition);
     // Into the result (written by Aggregate), so a rerun from the cache has the listing too.
     const std::string listing_file = StrCat("cfr-", corpus.name, "-", Slug(tag), "-", nlu, ".tsv");
     // Time per utterance: the whole test set parsed timing_repeats times.
-    const int64_t repeats = ctx.Int("params.timing_repeats");
+    const int64_t repeats = o.timing_repeats;
     Timer t;
     size_t sink = 0;
     for (int64_t r = 0; r < repeats; ++r)
@@ -345,10 +292,11 @@ class Chapter6Experiment : public Experiment {
   // pocketsphinx over the manifest's audio of the test commands: (hypotheses, seconds of audio,
   // seconds of decoding). Cached as a stage keyed by the audio's and the LM's content.
   std::tuple<std::vector<std::vector<std::string>>, double, double> Decode(
-      JobContext& ctx, const ThesisCorpus& corpus, const std::vector<const HuricCommand*>& test,
-      const std::vector<HuricCommand>& train, const std::string& asr) const {
-    const std::string manifest = ResolveDataPath(ctx.Str("dataset.speech_manifest"));
-    const std::string voice = ctx.Str("dataset.voice"), condition = ctx.Str("dataset.condition");
+      JobContext& ctx, const Chapter6Options& o, const ThesisCorpus& corpus,
+      const std::vector<const HuricCommand*>& test, const std::vector<HuricCommand>& train) const {
+    const std::string& asr = o.asr;
+    const std::string manifest = ResolveDataPath(o.speech_manifest);
+    const std::string &voice = o.voice, &condition = o.condition;
     std::map<std::string, const SpeechItem*> by_id;
     const std::vector<SpeechItem> items = ReadManifest(manifest);
     for (const auto& it : items)
@@ -457,8 +405,8 @@ class Chapter6Experiment : public Experiment {
     std::vector<std::pair<std::string, std::string>> order;
     for (const auto& j : jobs) {
       if (!j.ok) continue;
-      const std::pair<std::string, std::string> key = {AsrRowLabel(j.params),
-                                                       j.params.at("params.nlu").as_string()};
+      const Chapter6Options o = Chapter6FromParams(j.params);
+      const std::pair<std::string, std::string> key = {AsrRowLabel(o), o.nlu};
       if (!by_system.count(key)) order.push_back(key);
       by_system[key][j.result.at("corpus").get<std::string>()] = &j.result;
     }
