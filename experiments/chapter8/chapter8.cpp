@@ -45,6 +45,7 @@
 #include "experiments/chapter5/dataset_layout.h"
 #include "experiments/harness/artifact_codec.h"
 #include "experiments/harness/experiment.h"
+#include "experiments/harness/params.h"
 
 namespace hribench::exp {
 namespace {
@@ -83,6 +84,106 @@ struct CloudRef {
   std::string hash;
 };
 
+// The options of a job, bound once to the config keys (experiments/harness/params.h).
+struct Chapter8Options {
+  std::string root;  // required
+  std::string name;
+  double noise_mr = -1.0;
+  int64_t max_scenes = 0;
+  ParamMap layout_params;  // dataset.layout.* (experiments/chapter5/dataset_layout.h)
+  std::string method = "sbp_ransac";
+  std::string refine = "none";
+  std::string view = "oracle";
+  double view_crop_mr = 2.0;
+  double scale = 10.0;
+  std::string keypoints_rule = "N40";
+  int64_t keypoints_max = 800;
+  int64_t keypoints_model_max = 3000;
+  double normals_radius_mr = 5.0;
+  // Defaults off: against a dense model the nearest and second-nearest model descriptors are
+  // usually neighbouring surface points with near-identical descriptors, so the ratio test and
+  // the mutual check discard most correct matches (measured on chapter8-small: FPFH + RANSAC
+  // 0% -> 14-36% success with them off).
+  double match_ratio = 1.0;
+  bool match_mutual = false;
+  int64_t ransac_iterations = 20000;
+  double ransac_inlier_mr = 3.0;
+  double ransac_edge_similarity = 0.1;
+  int64_t ransac_seed = 1;
+  std::string refine_loss = "huber";
+  double refine_loss_scale_mr = 1.0;
+  double refine_max_distance_mr = 5.0;
+  double accept_max_residual_mr = 1.5;
+  double accept_clip_mr = 0.0;
+  double eval_rot_deg = 5.0;
+  double eval_trans_mr = 10.0;
+};
+
+// The keys, ranges and docs are those of the schema before the binder: `hribench list`, the
+// canonical defaults and so every job hash depend on them, byte for byte.
+void BindChapter8Options(ParamBinder& b, Chapter8Options* o) {
+  b.RequiredStr(
+      "dataset.root", &o->root,
+      "benchmark dataset folder (Chapter 5 layout, or dataset.layout.mode=stanford scans)");
+  b.Str("dataset.name", &o->name, "label in tables; empty: root");
+  b.Real("dataset.noise_mr", &o->noise_mr, -1.0, 100.0,
+         "only scenes of this noise level (mr); -1: all");
+  b.Int("dataset.max_scenes", &o->max_scenes, 0, 1e9, "0: all scenes, else first N");
+  BindBenchmarkLayoutParams(b, &o->layout_params);
+  b.Choice("params.method", &o->method, kMethods,
+           "descriptor + estimator: sbp_ransac, shot_ransac, fpfh_ransac, fpfh_prerejective");
+  b.Choice("params.refine", &o->refine, kRefine,
+           "refinement: none, icp (point-to-plane), ceres (robust point-to-plane)");
+  b.Choice("params.view", &o->view, {"oracle", "scene"},
+           "oracle: scene points within view_crop_mr of the ground-truth model (the segmented "
+           "cluster of 8.2.2.2); scene: the whole scene");
+  b.Real("params.view_crop_mr", &o->view_crop_mr, 0.1, 100.0,
+         "oracle view: distance to the placed model (mr)");
+  b.Real("params.scale", &o->scale, 1.0, 100.0,
+         "descriptor support radius R in mr (SBP, SHOT, FPFH; thesis 5.1.4)");
+  b.Str("params.keypoints.rule", &o->keypoints_rule,
+        "SBP detector selection rule (5.1.3.2; grid variant)");
+  b.Int("params.keypoints.max", &o->keypoints_max, 10, 1e7,
+        "at most this many keypoints per cloud (evenly strided over the detector's)");
+  b.Int("params.keypoints.model_max", &o->keypoints_model_max, 10, 1e7,
+        "model descriptors are dense (precomputed, thesis 8.3): every model point, evenly "
+        "strided to at most this many (the grid detector is axis-aligned, so detector keypoints "
+        "on model and rotated view are different surface points)");
+  b.Real("params.normals.radius_mr", &o->normals_radius_mr, 0.5, 100.0,
+         "PCA normal radius (mr) for SHOT/FPFH and refinement");
+  b.Real("params.match.ratio", &o->match_ratio, 0.01, 1.0,
+         "ratio test d1/d2 < ratio (1: no test, only exact ties dropped)");
+  b.Bool("params.match.mutual", &o->match_mutual, "mutual nearest filter");
+  b.Int("params.ransac.iterations", &o->ransac_iterations, 1, 1e8, "max hypotheses");
+  b.Real("params.ransac.inlier_mr", &o->ransac_inlier_mr, 0.1, 100.0, "inlier distance (mr)");
+  b.Real("params.ransac.edge_similarity", &o->ransac_edge_similarity, 0.0, 0.99,
+         "sample prerejection by edge-length ratio (0: off)");
+  b.Int("params.ransac.seed", &o->ransac_seed, 0, 1e15,
+        "RANSAC seed; per instance DeriveSeed(seed, scene/model); shared by refinements");
+  b.Choice("params.refine.loss", &o->refine_loss, {"huber", "cauchy", "none"},
+           "Ceres robust loss: huber, cauchy, none");
+  b.Real("params.refine.loss_scale_mr", &o->refine_loss_scale_mr, 0.01, 100.0,
+         "Ceres loss scale (mr)");
+  b.Real("params.refine.max_distance_mr", &o->refine_max_distance_mr, 0.1, 1000.0,
+         "refinement correspondence distance (mr)");
+  b.Real("params.accept.max_residual_mr", &o->accept_max_residual_mr, 0.01, 1000.0,
+         "acceptance: mean residual of the view's points below this (mr; thesis: 'a threshold')");
+  b.Real("params.accept.clip_mr", &o->accept_clip_mr, 0.0, 1000.0,
+         "residuals clipped at this (mr) before the mean; 0: plain mean (thesis)");
+  b.Real("params.eval.rot_deg", &o->eval_rot_deg, 0.01, 180.0,
+         "success: rotation error below this (deg)");
+  b.Real("params.eval.trans_mr", &o->eval_trans_mr, 0.01, 1e6,
+         "success: translation error at the model centroid below this (mr)");
+}
+
+Chapter8Options Chapter8FromParams(const ParamMap& params) {
+  Chapter8Options o;
+  ParamBinder b;
+  BindChapter8Options(b, &o);
+  b.Apply(params);
+  return o;
+}
+
 class Chapter8 : public Experiment {
  public:
   std::string name() const override { return "chapter8"; }
@@ -91,79 +192,10 @@ class Chapter8 : public Experiment {
            "refinement) vs PCL FPFH/SHOT pipelines";
   }
   std::vector<ParamSpec> params() const override {
-    std::vector<ParamSpec> s;
-    auto add = [&](const char* key, ParamType t, Value def, std::optional<double> lo,
-                   std::optional<double> hi, const char* doc,
-                   std::vector<std::string> choices = {}) {
-      ParamSpec p;
-      p.key = key;
-      p.type = t;
-      p.default_value = std::move(def);
-      p.min = lo;
-      p.max = hi;
-      p.doc = doc;
-      p.choices = std::move(choices);
-      s.push_back(std::move(p));
-    };
-    add("dataset.root", ParamType::kString, Value(), {}, {},
-        "benchmark dataset folder (Chapter 5 layout, or dataset.layout.mode=stanford scans)");
-    add("dataset.name", ParamType::kString, Value(""), {}, {}, "label in tables; empty: root");
-    add("dataset.noise_mr", ParamType::kReal, Value(-1.0), -1.0, 100.0,
-        "only scenes of this noise level (mr); -1: all");
-    add("dataset.max_scenes", ParamType::kInt, Value(0), 0, 1e9, "0: all scenes, else first N");
-    for (ParamSpec& p : BenchmarkLayoutParams()) s.push_back(std::move(p));
-    add("params.method", ParamType::kEnum, Value("sbp_ransac"), {}, {},
-        "descriptor + estimator: sbp_ransac, shot_ransac, fpfh_ransac, fpfh_prerejective",
-        kMethods);
-    add("params.refine", ParamType::kEnum, Value("none"), {}, {},
-        "refinement: none, icp (point-to-plane), ceres (robust point-to-plane)", kRefine);
-    add("params.view", ParamType::kEnum, Value("oracle"), {}, {},
-        "oracle: scene points within view_crop_mr of the ground-truth model (the segmented "
-        "cluster of 8.2.2.2); scene: the whole scene",
-        {"oracle", "scene"});
-    add("params.view_crop_mr", ParamType::kReal, Value(2.0), 0.1, 100.0,
-        "oracle view: distance to the placed model (mr)");
-    add("params.scale", ParamType::kReal, Value(10.0), 1.0, 100.0,
-        "descriptor support radius R in mr (SBP, SHOT, FPFH; thesis 5.1.4)");
-    add("params.keypoints.rule", ParamType::kString, Value("N40"), {}, {},
-        "SBP detector selection rule (5.1.3.2; grid variant)");
-    add("params.keypoints.max", ParamType::kInt, Value(800), 10, 1e7,
-        "at most this many keypoints per cloud (evenly strided over the detector's)");
-    add("params.keypoints.model_max", ParamType::kInt, Value(3000), 10, 1e7,
-        "model descriptors are dense (precomputed, thesis 8.3): every model point, evenly "
-        "strided to at most this many (the grid detector is axis-aligned, so detector keypoints "
-        "on model and rotated view are different surface points)");
-    add("params.normals.radius_mr", ParamType::kReal, Value(5.0), 0.5, 100.0,
-        "PCA normal radius (mr) for SHOT/FPFH and refinement");
-    // Defaults off: against a dense model the nearest and second-nearest model descriptors are
-    // usually neighbouring surface points with near-identical descriptors, so the ratio test and
-    // the mutual check discard most correct matches (measured on chapter8-small: FPFH + RANSAC
-    // 0% -> 14-36% success with them off).
-    add("params.match.ratio", ParamType::kReal, Value(1.0), 0.01, 1.0,
-        "ratio test d1/d2 < ratio (1: no test, only exact ties dropped)");
-    add("params.match.mutual", ParamType::kBool, Value(false), {}, {}, "mutual nearest filter");
-    add("params.ransac.iterations", ParamType::kInt, Value(20000), 1, 1e8, "max hypotheses");
-    add("params.ransac.inlier_mr", ParamType::kReal, Value(3.0), 0.1, 100.0,
-        "inlier distance (mr)");
-    add("params.ransac.edge_similarity", ParamType::kReal, Value(0.1), 0.0, 0.99,
-        "sample prerejection by edge-length ratio (0: off)");
-    add("params.ransac.seed", ParamType::kInt, Value(1), 0, 1e15,
-        "RANSAC seed; per instance DeriveSeed(seed, scene/model); shared by refinements");
-    add("params.refine.loss", ParamType::kEnum, Value("huber"), {}, {},
-        "Ceres robust loss: huber, cauchy, none", {"huber", "cauchy", "none"});
-    add("params.refine.loss_scale_mr", ParamType::kReal, Value(1.0), 0.01, 100.0,
-        "Ceres loss scale (mr)");
-    add("params.refine.max_distance_mr", ParamType::kReal, Value(5.0), 0.1, 1000.0,
-        "refinement correspondence distance (mr)");
-    add("params.accept.max_residual_mr", ParamType::kReal, Value(1.5), 0.01, 1000.0,
-        "acceptance: mean residual of the view's points below this (mr; thesis: 'a threshold')");
-    add("params.accept.clip_mr", ParamType::kReal, Value(0.0), 0.0, 1000.0,
-        "residuals clipped at this (mr) before the mean; 0: plain mean (thesis)");
-    add("params.eval.rot_deg", ParamType::kReal, Value(5.0), 0.01, 180.0,
-        "success: rotation error below this (deg)");
-    add("params.eval.trans_mr", ParamType::kReal, Value(10.0), 0.01, 1e6,
-        "success: translation error at the model centroid below this (mr)");
-    return s;
+    Chapter8Options o;
+    ParamBinder b;
+    BindChapter8Options(b, &o);
+    return b.Specs();
   }
   json RunJob(JobContext& ctx) const override;
   AggregateOutput Aggregate(const std::vector<JobOutcome>& jobs) const override;
@@ -287,7 +319,8 @@ std::vector<eval::NearestPair> Match(const Desc& q, const Desc& ref) {
     sub = eval::MatchHamming(a, b);
   } else {
     std::vector<float> a, b;
-    for (int i : qi) a.insert(a.end(), q.real.begin() + i * q.dim, q.real.begin() + (i + 1) * q.dim);
+    for (int i : qi)
+      a.insert(a.end(), q.real.begin() + i * q.dim, q.real.begin() + (i + 1) * q.dim);
     for (int i : ri)
       b.insert(b.end(), ref.real.begin() + i * ref.dim, ref.real.begin() + (i + 1) * ref.dim);
     sub = eval::MatchL2(a, b, q.dim);
@@ -319,36 +352,38 @@ double Median(std::vector<double> v) {
 }
 
 json Chapter8::RunJob(JobContext& ctx) const {
+  const Chapter8Options o = Chapter8FromParams(ctx.params());
   cloud::BenchmarkLayout layout;
-  layout.root = ctx.Str("dataset.root");
+  layout.root = o.root;
   layout.name = layout.root;
-  ApplyBenchmarkLayoutParams(ctx.params(), &layout);
-  const double noise = ctx.Real("dataset.noise_mr");
+  ApplyBenchmarkLayoutParams(o.layout_params, &layout);
+  const double noise = o.noise_mr;
   if (noise >= 0) layout.noise_levels_mr = {noise};
-  layout.max_scenes = static_cast<size_t>(ctx.Int("dataset.max_scenes"));
+  layout.max_scenes = static_cast<size_t>(o.max_scenes);
   const std::string lerr = layout.Check();
   if (!lerr.empty()) throw Error("dataset: " + lerr);
   const cloud::BenchmarkDataset ds = cloud::LoadBenchmark(layout);
   if (ds.scenes.empty())
     throw Error(StrCat("dataset.root ", layout.root, ": no scenes (dataset.noise_mr ", noise, ")"));
   const double mr = ds.mesh_resolution;
-  if (!(mr > 0)) throw Error(StrCat("dataset.root ", layout.root, ": mesh resolution not positive"));
+  if (!(mr > 0))
+    throw Error(StrCat("dataset.root ", layout.root, ": mesh resolution not positive"));
   ctx.Log(ds.Summary());
 
-  const std::string method = ctx.Str("params.method");
-  const std::string refine = ctx.Str("params.refine");
+  const std::string method = o.method;
+  const std::string refine = o.refine;
   const std::string type = method.substr(0, method.find('_'));
-  const double R = ctx.Real("params.scale") * mr;
-  const double nr = ctx.Real("params.normals.radius_mr") * mr;
-  const std::string rule = ctx.Str("params.keypoints.rule");
-  const int kmax = static_cast<int>(ctx.Int("params.keypoints.max"));
-  const bool oracle = ctx.Str("params.view") == "oracle";
-  const double rot_thr = ctx.Real("params.eval.rot_deg");
-  const double trans_thr = ctx.Real("params.eval.trans_mr");
+  const double R = o.scale * mr;
+  const double nr = o.normals_radius_mr * mr;
+  const std::string rule = o.keypoints_rule;
+  const int kmax = static_cast<int>(o.keypoints_max);
+  const bool oracle = o.view == "oracle";
+  const double rot_thr = o.eval_rot_deg;
+  const double trans_thr = o.eval_trans_mr;
 
   reg::AcceptanceOptions ao;
-  ao.max_mean_residual = ctx.Real("params.accept.max_residual_mr") * mr;
-  ao.clip_distance = ctx.Real("params.accept.clip_mr") * mr;
+  ao.max_mean_residual = o.accept_max_residual_mr * mr;
+  ao.clip_distance = o.accept_clip_mr * mr;
 
   std::vector<CloudRef> models(ds.models.size());
   for (size_t m = 0; m < ds.models.size(); ++m) {
@@ -370,7 +405,7 @@ json Chapter8::RunJob(JobContext& ctx) const {
         for (const auto& p : model.points)
           placed.push_back((inst.T_scene_model * p.cast<double>()).cast<float>());
         const cloud::KdTree tree(placed);
-        const float crop = static_cast<float>(ctx.Real("params.view_crop_mr") * mr);
+        const float crop = static_cast<float>(o.view_crop_mr * mr);
         for (const auto& p : scene.cloud.points)
           if (tree.AnyWithin(p, crop)) view.points.push_back(p);
       } else {
@@ -386,7 +421,7 @@ json Chapter8::RunJob(JobContext& ctx) const {
         continue;
       }
       double kp_s_v = 0;
-      const int mmax = static_cast<int>(ctx.Int("params.keypoints.model_max"));
+      const int mmax = static_cast<int>(o.keypoints_model_max);
       std::vector<int> mkp;
       for (int k = 0, n = static_cast<int>(model.points.size()); k < std::min(n, mmax); ++k)
         mkp.push_back(n <= mmax ? k : static_cast<int>(static_cast<int64_t>(k) * n / mmax));
@@ -397,15 +432,15 @@ json Chapter8::RunJob(JobContext& ctx) const {
       const Desc md = StageDescriptors(ctx, model, mkp, type, R, nr);
       const Desc vd = StageDescriptors(ctx, view, vkp, type, R, nr);
       // Coarse pose: a stage shared by every refinement.
-      const uint64_t seed = DeriveSeed(static_cast<uint64_t>(ctx.Int("params.ransac.seed")),
-                                       scene.name + "/" + inst.model);
+      const uint64_t seed =
+          DeriveSeed(static_cast<uint64_t>(o.ransac_seed), scene.name + "/" + inst.model);
       StageSpec cs{"ch8_coarse",
                    {{"method", Value(method)},
-                    {"ratio", Value(ctx.Real("params.match.ratio"))},
-                    {"mutual", Value(ctx.Bool("params.match.mutual"))},
-                    {"iterations", Value(ctx.Int("params.ransac.iterations"))},
-                    {"inlier", Value(ctx.Real("params.ransac.inlier_mr") * mr)},
-                    {"edge", Value(ctx.Real("params.ransac.edge_similarity"))},
+                    {"ratio", Value(o.match_ratio)},
+                    {"mutual", Value(o.match_mutual)},
+                    {"iterations", Value(o.ransac_iterations)},
+                    {"inlier", Value(o.ransac_inlier_mr * mr)},
+                    {"edge", Value(o.ransac_edge_similarity)},
                     {"seed", Value(static_cast<int64_t>(seed & 0x7fffffffffffULL))}},
                    {model.hash, view.hash, Hash(mkp.data(), mkp.size() * 4),
                     Hash(vkp.data(), vkp.size() * 4), StrCat(type, R)},
@@ -419,9 +454,9 @@ json Chapter8::RunJob(JobContext& ctx) const {
         double match_s = 0;
         if (method == "fpfh_prerejective") {
           reg::PrerejectiveOptions po;
-          po.max_iterations = static_cast<int>(ctx.Int("params.ransac.iterations"));
-          po.inlier_distance = ctx.Real("params.ransac.inlier_mr") * mr;
-          po.similarity_threshold = 1.0 - ctx.Real("params.ransac.edge_similarity");
+          po.max_iterations = static_cast<int>(o.ransac_iterations);
+          po.inlier_distance = o.ransac_inlier_mr * mr;
+          po.similarity_threshold = 1.0 - o.ransac_edge_similarity;
           po.seed = static_cast<unsigned>(seed & 0x7fffffff);
           const auto r = reg::FpfhPrerejective(mk, md.real, md.valid, vk, vd.real, vd.valid, po);
           ok = r.ok;
@@ -432,16 +467,16 @@ json Chapter8::RunJob(JobContext& ctx) const {
           const auto fwd = Match(vd, md);
           const auto bwd = Match(md, vd);
           reg::CorrespondenceOptions co;
-          co.max_ratio = ctx.Real("params.match.ratio");
-          co.mutual = ctx.Bool("params.match.mutual");
+          co.max_ratio = o.match_ratio;
+          co.mutual = o.match_mutual;
           const auto corr = reg::FilterMatches(fwd, bwd, co);
           match_s = t.Seconds();
           t.Restart();
           corr_n = static_cast<int>(corr.size());
           reg::RansacOptions ro;
-          ro.max_iterations = static_cast<int>(ctx.Int("params.ransac.iterations"));
-          ro.inlier_distance = ctx.Real("params.ransac.inlier_mr") * mr;
-          ro.edge_similarity = ctx.Real("params.ransac.edge_similarity");
+          ro.max_iterations = static_cast<int>(o.ransac_iterations);
+          ro.inlier_distance = o.ransac_inlier_mr * mr;
+          ro.edge_similarity = o.ransac_edge_similarity;
           ro.min_sample_distance = 2 * ro.inlier_distance;
           ro.seed = seed;
           const auto r = reg::RansacUmeyama(mk, vk, corr, ro);
@@ -490,13 +525,13 @@ json Chapter8::RunJob(JobContext& ctx) const {
         reg::RefineResult rr;
         if (refine == "icp") {
           reg::IcpOptions io;
-          io.max_correspondence_distance = ctx.Real("params.refine.max_distance_mr") * mr;
+          io.max_correspondence_distance = o.refine_max_distance_mr * mr;
           rr = reg::PointToPlaneIcp(model.points, mn, view.points, T, io);
         } else {
           reg::CeresRefineOptions co;
-          co.loss = reg::ParseRobustLoss(ctx.Str("params.refine.loss"));
-          co.loss_scale = ctx.Real("params.refine.loss_scale_mr") * mr;
-          co.max_correspondence_distance = ctx.Real("params.refine.max_distance_mr") * mr;
+          co.loss = reg::ParseRobustLoss(o.refine_loss);
+          co.loss_scale = o.refine_loss_scale_mr * mr;
+          co.max_correspondence_distance = o.refine_max_distance_mr * mr;
           rr = reg::CeresPointToPlane(model.points, mn, view.points, T, co);
         }
         ctx.Log(rr.report);
@@ -521,10 +556,9 @@ json Chapter8::RunJob(JobContext& ctx) const {
     }
   }
   json out;
-  std::string root = ctx.Str("dataset.root");
+  std::string root = o.root;
   while (!root.empty() && root.back() == '/') root.pop_back();
-  out["dataset"] =
-      ctx.Str("dataset.name").empty() ? root.substr(root.find_last_of('/') + 1) : ctx.Str("dataset.name");
+  out["dataset"] = o.name.empty() ? root.substr(root.find_last_of('/') + 1) : o.name;
   out["noise_mr"] = noise;
   out["method"] = method;
   out["refine"] = refine;
@@ -542,14 +576,18 @@ AggregateOutput Chapter8::Aggregate(const std::vector<JobOutcome>& jobs) const {
   Table acc;
   acc.name = "table_8_registration";
   acc.title = "Object registration: success rate and median errors per method and refinement";
-  acc.notes = "Success: rotation error < params.eval.rot_deg (default 5 deg) and translation error "
-              "of the model centroid < params.eval.trans_mr (default 10 mr). Accepted: the "
-              "thesis's rule (8.2.2.2), mean residual of the view's points under "
-              "params.accept.max_residual_mr. Medians over the instances with a pose "
-              "(failed ones count as failures in the rates). Failures lists why poses are missing.";
-  acc.columns = {{"dataset", "dataset", 0, ""},       {"noise_mr", "noise", 2, "mr"},
-                 {"method", "method", 0, ""},         {"refine", "refinement", 0, ""},
-                 {"instances", "instances", 0, ""},   {"success_rate", "success", 1, "%"},
+  acc.notes =
+      "Success: rotation error < params.eval.rot_deg (default 5 deg) and translation error "
+      "of the model centroid < params.eval.trans_mr (default 10 mr). Accepted: the "
+      "thesis's rule (8.2.2.2), mean residual of the view's points under "
+      "params.accept.max_residual_mr. Medians over the instances with a pose "
+      "(failed ones count as failures in the rates). Failures lists why poses are missing.";
+  acc.columns = {{"dataset", "dataset", 0, ""},
+                 {"noise_mr", "noise", 2, "mr"},
+                 {"method", "method", 0, ""},
+                 {"refine", "refinement", 0, ""},
+                 {"instances", "instances", 0, ""},
+                 {"success_rate", "success", 1, "%"},
                  {"accepted_rate", "accepted", 1, "%"},
                  {"accepted_correct", "accepted and correct", 1, "%"},
                  {"median_rot_deg", "median rotation error", 3, "deg"},
@@ -562,15 +600,17 @@ AggregateOutput Chapter8::Aggregate(const std::vector<JobOutcome>& jobs) const {
   tim.title = "Time per stage (median per instance, this machine), thesis 8.3 beside";
   tim.timing = true;
   tim.thesis_reference = "table_8_3_registration_times";
-  tim.notes = "view: building the view cloud (oracle crop; the thesis's segmentation took ~0.89 "
-              "s). keypoints + descriptors + matching of the view: the thesis's 'extraction of "
-              "descriptors and matching' (~0.14 s). Model descriptors are precomputed, as in "
-              "the thesis. A stage read from the cache reports the time of its computation.";
-  tim.columns = {{"dataset", "dataset", 0, ""},         {"method", "method", 0, ""},
-                 {"refine", "refinement", 0, ""},       {"view_s", "view (crop)", 4, "s"},
-                 {"keypoints_s", "keypoints", 4, "s"},  {"descriptors_s", "descriptors", 4, "s"},
-                 {"matching_s", "matching", 4, "s"},    {"extract_match_s", "descr. + matching", 4, "s"},
-                 {"ransac_s", "pose estimation", 4, "s"}, {"refine_s", "refinement", 4, "s"}};
+  tim.notes =
+      "view: building the view cloud (oracle crop; the thesis's segmentation took ~0.89 "
+      "s). keypoints + descriptors + matching of the view: the thesis's 'extraction of "
+      "descriptors and matching' (~0.14 s). Model descriptors are precomputed, as in "
+      "the thesis. A stage read from the cache reports the time of its computation.";
+  tim.columns = {
+      {"dataset", "dataset", 0, ""},           {"method", "method", 0, ""},
+      {"refine", "refinement", 0, ""},         {"view_s", "view (crop)", 4, "s"},
+      {"keypoints_s", "keypoints", 4, "s"},    {"descriptors_s", "descriptors", 4, "s"},
+      {"matching_s", "matching", 4, "s"},      {"extract_match_s", "descr. + matching", 4, "s"},
+      {"ransac_s", "pose estimation", 4, "s"}, {"refine_s", "refinement", 4, "s"}};
   Table fails;
   fails.name = "table_8_failures";
   fails.title = "Instances without a pose, and why";
@@ -609,8 +649,8 @@ AggregateOutput Chapter8::Aggregate(const std::vector<JobOutcome>& jobs) const {
     }
     const double pct = n ? 100.0 / static_cast<double>(n) : std::nan("");
     acc.AddRow({r["dataset"].get<std::string>(), J(r, "noise_mr"), r["method"].get<std::string>(),
-                r["refine"].get<std::string>(), n, succ * pct, accd * pct, accc * pct,
-                Median(rot), Median(tr), Median(res), Median(inl), nopose});
+                r["refine"].get<std::string>(), n, succ * pct, accd * pct, accc * pct, Median(rot),
+                Median(tr), Median(res), Median(inl), nopose});
     std::vector<double> em;
     for (size_t k = 0; k < t["keypoints_s"].size(); ++k)
       em.push_back(t["keypoints_s"][k] + t["descriptors_s"][k] + t["matching_s"][k]);
@@ -623,7 +663,8 @@ AggregateOutput Chapter8::Aggregate(const std::vector<JobOutcome>& jobs) const {
     if (p.name.empty()) {
       std::string slug;
       for (char c : r["dataset"].get<std::string>())
-        slug += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '_';
+        slug +=
+            std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '_';
       p.name = "figure_8_rotation_error_cdf_" + slug;
       p.title = "Fraction of instances registered within a rotation error, " +
                 r["dataset"].get<std::string>();
@@ -656,9 +697,10 @@ AggregateOutput Chapter8::Aggregate(const std::vector<JobOutcome>& jobs) const {
       const double f = std::max(m.count("fpfh_ransac") ? m.at("fpfh_ransac") : 0.0,
                                 m.count("fpfh_prerejective") ? m.at("fpfh_prerejective") : 0.0);
       const double gap = f - m.at("sbp_ransac");
-      line += gap <= 10.0 ? StrCat(" SBP is within 10 points of FPFH (gap ", FormatReal(gap, 1), ").")
-                          : StrCat(" SBP trails FPFH by ", FormatReal(gap, 1),
-                                   " points (issue 15's target: within 10).");
+      line += gap <= 10.0
+                  ? StrCat(" SBP is within 10 points of FPFH (gap ", FormatReal(gap, 1), ").")
+                  : StrCat(" SBP trails FPFH by ", FormatReal(gap, 1),
+                           " points (issue 15's target: within 10).");
     }
     out.findings.push_back(line);
   }
