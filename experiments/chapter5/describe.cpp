@@ -23,40 +23,23 @@ namespace k3 = hribench::keypoints3d;
 using json = nlohmann::json;
 using Eigen::Vector3f;
 
-json RunDescriptor(JobContext& ctx, const Chapter5Options& o, const cloud::BenchmarkDataset& ds) {
-  const std::string& method = o.method;
-  const double mr = ds.mesh_resolution;
-  const double R = o.scale * mr;
-  const double eps = o.eps_mr * mr;
-  const double normal_radius = o.normals_radius_mr * mr;
-  const int min_nb = o.sbp_min_neighbours;
-  const size_t n_points = static_cast<size_t>(o.desc_points);
-  const uint64_t seed = static_cast<uint64_t>(o.desc_seed);
-
-  std::vector<std::unique_ptr<cloud::KdTree>> model_tree(ds.models.size());
-  std::vector<std::string> model_hash(ds.models.size());
-  std::vector<eval::MatchRecord> records;
-  size_t correspondences = 0, invalid = 0;
-  // Separation diagnostic: a query's descriptor distance to its ground-truth model point's
-  // descriptor versus to another (seeded random) reference of the same instance. A ratio near 1
-  // means the ground truth is hardly closer than any other model point, which bounds what any
-  // matching can achieve (partial views: the model's descriptor sees surface the view does not).
-  double sum_d_gt = 0, sum_d_other = 0;
-  size_t n_sep = 0;
-  Rng sep_rng(DeriveSeed(seed, "separation"));
-  double seconds = 0;
-  int length = method == "desc_sbp"
-                   ? 64
-                   : f3::PclDescriptorLength(f3::ParsePclDescriptorType(method.substr(5)));
-
-  // Pass 1: per scene, the sampled scene points and their ground-truth (instance, model vertex);
-  // per model, the union of the vertices any scene needs.
-  struct Sample {
-    std::vector<int> scene_idx;           // sampled scene points, sorted
-    std::vector<std::pair<int, int>> gt;  // their (instance, model vertex)
-  };
+// Pass 1 of a descriptor job: per scene, params.desc.points random scene points with a
+// ground-truth model point within eps (nearest model vertex over the instances, after
+// T_scene_model^-1), seeded by scene name and noise so the sample is method-independent; per model,
+// the union of the vertices any scene needs. Builds the models' k-d trees and content hashes.
+struct Sample {
+  std::vector<int> scene_idx;           // sampled scene points, sorted
+  std::vector<std::pair<int, int>> gt;  // their (instance, model vertex)
+};
+std::vector<Sample> SampleScenePoints(const cloud::BenchmarkDataset& ds, double eps,
+                                      size_t n_points, uint64_t seed,
+                                      std::vector<std::unique_ptr<cloud::KdTree>>* trees,
+                                      std::vector<std::string>* hashes,
+                                      std::vector<std::vector<int>>* needs) {
+  auto& model_tree = *trees;
+  auto& model_hash = *hashes;
+  auto& model_need = *needs;
   std::vector<Sample> samples(ds.scenes.size());
-  std::vector<std::vector<int>> model_need(ds.models.size());
   for (size_t si = 0; si < ds.scenes.size(); ++si) {
     const auto& scene = ds.scenes[si];
     const auto& sp = scene.cloud.points;
@@ -99,6 +82,39 @@ json RunDescriptor(JobContext& ctx, const Chapter5Options& o, const cloud::Bench
       model_need[scene.instances[g.first].model_index].push_back(g.second);
     }
   }
+  return samples;
+}
+
+json RunDescriptor(JobContext& ctx, const Chapter5Options& o, const cloud::BenchmarkDataset& ds) {
+  const std::string& method = o.method;
+  const double mr = ds.mesh_resolution;
+  const double R = o.scale * mr;
+  const double eps = o.eps_mr * mr;
+  const double normal_radius = o.normals_radius_mr * mr;
+  const int min_nb = o.sbp_min_neighbours;
+  const size_t n_points = static_cast<size_t>(o.desc_points);
+  const uint64_t seed = static_cast<uint64_t>(o.desc_seed);
+
+  std::vector<std::unique_ptr<cloud::KdTree>> model_tree(ds.models.size());
+  std::vector<std::string> model_hash(ds.models.size());
+  std::vector<eval::MatchRecord> records;
+  size_t correspondences = 0, invalid = 0;
+  // Separation diagnostic: a query's descriptor distance to its ground-truth model point's
+  // descriptor versus to another (seeded random) reference of the same instance. A ratio near 1
+  // means the ground truth is hardly closer than any other model point, which bounds what any
+  // matching can achieve (partial views: the model's descriptor sees surface the view does not).
+  double sum_d_gt = 0, sum_d_other = 0;
+  size_t n_sep = 0;
+  Rng sep_rng(DeriveSeed(seed, "separation"));
+  double seconds = 0;
+  int length = method == "desc_sbp"
+                   ? 64
+                   : f3::PclDescriptorLength(f3::ParsePclDescriptorType(method.substr(5)));
+
+  // Pass 1: the sampled scene points and their ground truth; the model vertices needed.
+  std::vector<std::vector<int>> model_need(ds.models.size());
+  const std::vector<Sample> samples =
+      SampleScenePoints(ds, eps, n_points, seed, &model_tree, &model_hash, &model_need);
   // Model descriptors: one computation per model over the union of needed vertices (a point's
   // descriptor depends only on the surface, so this equals per-scene computation, but PCL's FPFH
   // computes its SPFH union once instead of once per scene).
