@@ -43,9 +43,9 @@
 #include "core/util/rng.h"
 #include "core/util/timer.h"
 #include "experiments/chapter5/dataset_layout.h"
+#include "experiments/chapter8/options.h"
 #include "experiments/harness/artifact_codec.h"
 #include "experiments/harness/experiment.h"
-#include "experiments/harness/params.h"
 
 namespace hribench::exp {
 namespace {
@@ -53,12 +53,10 @@ namespace {
 namespace f3 = hribench::features3d;
 namespace k3 = hribench::keypoints3d;
 namespace reg = hribench::registration;
+using ch8::Chapter8FromParams;
+using ch8::Chapter8Options;
 using json = nlohmann::json;
 using Eigen::Vector3f;
-
-const std::vector<std::string> kMethods = {"sbp_ransac", "shot_ransac", "fpfh_ransac",
-                                           "fpfh_prerejective"};
-const std::vector<std::string> kRefine = {"none", "icp", "ceres"};
 
 // Stage artifacts: the shared codec, its errors labelled with this experiment's name.
 using Writer = ArtifactWriter;
@@ -84,106 +82,6 @@ struct CloudRef {
   std::string hash;
 };
 
-// The options of a job, bound once to the config keys (experiments/harness/params.h).
-struct Chapter8Options {
-  std::string root;  // required
-  std::string name;
-  double noise_mr = -1.0;
-  int64_t max_scenes = 0;
-  ParamMap layout_params;  // dataset.layout.* (experiments/chapter5/dataset_layout.h)
-  std::string method = "sbp_ransac";
-  std::string refine = "none";
-  std::string view = "oracle";
-  double view_crop_mr = 2.0;
-  double scale = 10.0;
-  std::string keypoints_rule = "N40";
-  int64_t keypoints_max = 800;
-  int64_t keypoints_model_max = 3000;
-  double normals_radius_mr = 5.0;
-  // Defaults off: against a dense model the nearest and second-nearest model descriptors are
-  // usually neighbouring surface points with near-identical descriptors, so the ratio test and
-  // the mutual check discard most correct matches (measured on chapter8-small: FPFH + RANSAC
-  // 0% -> 14-36% success with them off).
-  double match_ratio = 1.0;
-  bool match_mutual = false;
-  int64_t ransac_iterations = 20000;
-  double ransac_inlier_mr = 3.0;
-  double ransac_edge_similarity = 0.1;
-  int64_t ransac_seed = 1;
-  std::string refine_loss = "huber";
-  double refine_loss_scale_mr = 1.0;
-  double refine_max_distance_mr = 5.0;
-  double accept_max_residual_mr = 1.5;
-  double accept_clip_mr = 0.0;
-  double eval_rot_deg = 5.0;
-  double eval_trans_mr = 10.0;
-};
-
-// The keys, ranges and docs are those of the schema before the binder: `hribench list`, the
-// canonical defaults and so every job hash depend on them, byte for byte.
-void BindChapter8Options(ParamBinder& b, Chapter8Options* o) {
-  b.RequiredStr(
-      "dataset.root", &o->root,
-      "benchmark dataset folder (Chapter 5 layout, or dataset.layout.mode=stanford scans)");
-  b.Str("dataset.name", &o->name, "label in tables; empty: root");
-  b.Real("dataset.noise_mr", &o->noise_mr, -1.0, 100.0,
-         "only scenes of this noise level (mr); -1: all");
-  b.Int("dataset.max_scenes", &o->max_scenes, 0, 1e9, "0: all scenes, else first N");
-  BindBenchmarkLayoutParams(b, &o->layout_params);
-  b.Choice("params.method", &o->method, kMethods,
-           "descriptor + estimator: sbp_ransac, shot_ransac, fpfh_ransac, fpfh_prerejective");
-  b.Choice("params.refine", &o->refine, kRefine,
-           "refinement: none, icp (point-to-plane), ceres (robust point-to-plane)");
-  b.Choice("params.view", &o->view, {"oracle", "scene"},
-           "oracle: scene points within view_crop_mr of the ground-truth model (the segmented "
-           "cluster of 8.2.2.2); scene: the whole scene");
-  b.Real("params.view_crop_mr", &o->view_crop_mr, 0.1, 100.0,
-         "oracle view: distance to the placed model (mr)");
-  b.Real("params.scale", &o->scale, 1.0, 100.0,
-         "descriptor support radius R in mr (SBP, SHOT, FPFH; thesis 5.1.4)");
-  b.Str("params.keypoints.rule", &o->keypoints_rule,
-        "SBP detector selection rule (5.1.3.2; grid variant)");
-  b.Int("params.keypoints.max", &o->keypoints_max, 10, 1e7,
-        "at most this many keypoints per cloud (evenly strided over the detector's)");
-  b.Int("params.keypoints.model_max", &o->keypoints_model_max, 10, 1e7,
-        "model descriptors are dense (precomputed, thesis 8.3): every model point, evenly "
-        "strided to at most this many (the grid detector is axis-aligned, so detector keypoints "
-        "on model and rotated view are different surface points)");
-  b.Real("params.normals.radius_mr", &o->normals_radius_mr, 0.5, 100.0,
-         "PCA normal radius (mr) for SHOT/FPFH and refinement");
-  b.Real("params.match.ratio", &o->match_ratio, 0.01, 1.0,
-         "ratio test d1/d2 < ratio (1: no test, only exact ties dropped)");
-  b.Bool("params.match.mutual", &o->match_mutual, "mutual nearest filter");
-  b.Int("params.ransac.iterations", &o->ransac_iterations, 1, 1e8, "max hypotheses");
-  b.Real("params.ransac.inlier_mr", &o->ransac_inlier_mr, 0.1, 100.0, "inlier distance (mr)");
-  b.Real("params.ransac.edge_similarity", &o->ransac_edge_similarity, 0.0, 0.99,
-         "sample prerejection by edge-length ratio (0: off)");
-  b.Int("params.ransac.seed", &o->ransac_seed, 0, 1e15,
-        "RANSAC seed; per instance DeriveSeed(seed, scene/model); shared by refinements");
-  b.Choice("params.refine.loss", &o->refine_loss, {"huber", "cauchy", "none"},
-           "Ceres robust loss: huber, cauchy, none");
-  b.Real("params.refine.loss_scale_mr", &o->refine_loss_scale_mr, 0.01, 100.0,
-         "Ceres loss scale (mr)");
-  b.Real("params.refine.max_distance_mr", &o->refine_max_distance_mr, 0.1, 1000.0,
-         "refinement correspondence distance (mr)");
-  b.Real("params.accept.max_residual_mr", &o->accept_max_residual_mr, 0.01, 1000.0,
-         "acceptance: mean residual of the view's points below this (mr; thesis: 'a threshold')");
-  b.Real("params.accept.clip_mr", &o->accept_clip_mr, 0.0, 1000.0,
-         "residuals clipped at this (mr) before the mean; 0: plain mean (thesis)");
-  b.Real("params.eval.rot_deg", &o->eval_rot_deg, 0.01, 180.0,
-         "success: rotation error below this (deg)");
-  b.Real("params.eval.trans_mr", &o->eval_trans_mr, 0.01, 1e6,
-         "success: translation error at the model centroid below this (mr)");
-}
-
-Chapter8Options Chapter8FromParams(const ParamMap& params) {
-  Chapter8Options o;
-  ParamBinder b;
-  BindChapter8Options(b, &o);
-  b.Apply(params);
-  return o;
-}
-
 class Chapter8 : public Experiment {
  public:
   std::string name() const override { return "chapter8"; }
@@ -191,12 +89,7 @@ class Chapter8 : public Experiment {
     return "Thesis 8.2.2: object registration from SBP matches (RANSAC + Umeyama, ICP/Ceres "
            "refinement) vs PCL FPFH/SHOT pipelines";
   }
-  std::vector<ParamSpec> params() const override {
-    Chapter8Options o;
-    ParamBinder b;
-    BindChapter8Options(b, &o);
-    return b.Specs();
-  }
+  std::vector<ParamSpec> params() const override { return ch8::Chapter8Schema(); }
   json RunJob(JobContext& ctx) const override;
   AggregateOutput Aggregate(const std::vector<JobOutcome>& jobs) const override;
 };
