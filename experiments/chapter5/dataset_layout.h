@@ -10,7 +10,8 @@
 //                                   tombari-real*.yaml document every key and carry the real
 //                                   benchmark's folder names; docs/datasets.md)
 //
-// chapter5.cpp uses both; dataset_layout_test.cpp checks that its schema has exactly these specs.
+// Chapter 5 and Chapter 8 bind these specs through BindBenchmarkLayoutParams (their options.cpp);
+// dataset_layout_test.cpp checks that the schema has exactly these specs.
 #pragma once
 
 #include <vector>
