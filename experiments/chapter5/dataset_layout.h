@@ -10,19 +10,26 @@
 //                                   tombari-real*.yaml document every key and carry the real
 //                                   benchmark's folder names; docs/datasets.md)
 //
-// chapter5.cpp uses both; dataset_layout_test.cpp checks that its schema has exactly these specs.
+// Chapter 5 and Chapter 8 bind these specs through BindBenchmarkLayoutParams (their options.cpp);
+// dataset_layout_test.cpp checks that the schema has exactly these specs.
 #pragma once
 
 #include <vector>
 
 #include "core/cloud/benchmark.h"
 #include "experiments/harness/experiment.h"
+#include "experiments/harness/params.h"
 #include "experiments/harness/value.h"
 
 namespace hribench::exp {
 
 // One ParamSpec per cloud::BenchmarkLayoutField, keyed "dataset.layout.<name>".
 std::vector<ParamSpec> BenchmarkLayoutParams();
+
+// Binds every spec of BenchmarkLayoutParams() (ParamBinder::Custom: the defaults stay those of
+// cloud::BenchmarkLayoutFields()); Apply() stores each checked value in `values` under its key,
+// for ApplyBenchmarkLayoutParams.
+void BindBenchmarkLayoutParams(ParamBinder& b, ParamMap* values);
 
 // Sets every layout field from resolved params (defaults filled in, as JobContext::params() or
 // ResolveFlatConfig give them) and patterns.field_prefix = "dataset.layout.". Throws
