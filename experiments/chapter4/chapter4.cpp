@@ -18,6 +18,7 @@
 #include "core/util/error.h"
 #include "core/util/rng.h"
 #include "core/util/timer.h"
+#include "experiments/chapter4/options.h"
 #include "experiments/chapter4/pipeline.h"
 #include "experiments/chapter4/tables.h"
 #include "experiments/harness/experiment.h"
@@ -29,82 +30,10 @@ namespace sem = hribench::semantic;
 using json = nlohmann::json;
 using ch4::Setup;
 
-Setup SetupFrom(const JobContext& c) {
-  Setup s;
-  s.home.seed = static_cast<uint64_t>(c.Int("dataset.seed"));
-  s.appearance_seed = static_cast<uint64_t>(c.Int("dataset.appearance_seed"));
-  s.tour.frames = static_cast<int>(c.Int("dataset.frames"));
-  s.tour.fps = c.Real("dataset.fps");
-  s.tour.seed = s.home.seed;
-  s.frame_step = static_cast<int>(c.Int("dataset.frame_step"));
-  const double scale = c.Real("dataset.image_scale");
-  synth::PinholeCamera& cam = s.tour.kinect.camera;
-  cam.width = static_cast<int>(std::lround(cam.width * scale));
-  cam.height = static_cast<int>(std::lround(cam.height * scale));
-  cam.fx *= scale;
-  cam.fy *= scale;
-  cam.cx = (cam.width - 1) / 2.0;
-  cam.cy = (cam.height - 1) / 2.0;
-  s.segmenter = sem::SegmenterFromName(c.Str("params.segmenter"));
-  s.labeller = sem::LabellerFromName(c.Str("params.labeller"));
-  s.sliding.central_fraction = c.Real("params.sliding.central_fraction");
-  s.region.normal_k = static_cast<int>(c.Int("params.region.normal_k"));
-  s.region.neighbours = static_cast<int>(c.Int("params.region.neighbours"));
-  s.region.smoothness_deg = c.Real("params.region.smoothness_deg");
-  s.region.curvature = c.Real("params.region.curvature");
-  s.region.min_cluster = static_cast<int>(c.Int("params.region.min_cluster"));
-  s.cpc.voxel_resolution = c.Real("params.cpc.voxel_resolution");
-  s.cpc.seed_resolution = c.Real("params.cpc.seed_resolution");
-  s.cpc.concavity_tolerance_deg = c.Real("params.cpc.concavity_tolerance_deg");
-  s.subimage.padding = c.Real("params.subimage.padding");
-  s.subimage.min_side = static_cast<int>(c.Int("params.subimage.min_side"));
-  s.subimage.min_points = static_cast<int>(c.Int("params.subimage.min_points"));
-  s.detector.max_recall = c.Real("params.detector.max_recall");
-  s.detector.half_recall_pixels = c.Real("params.detector.half_recall_pixels");
-  s.detector.box_jitter = c.Real("params.detector.box_jitter");
-  s.detector.false_positives = c.Real("params.detector.false_positives");
-  s.detector.seed = DeriveSeed(c.seed(), "detector");
-  s.oracle.confusion = c.Real("params.oracle.confusion");
-  s.oracle.seed = DeriveSeed(c.seed(), "oracle");
-  s.map.voxel_size = c.Real("params.map.voxel_size");
-  s.map.alpha = c.Real("params.map.alpha");
-  s.map.p_meas = c.Real("params.map.p_meas");
-  s.map.num_classes = sem::kNumClasses;
-  s.lifelong.tau = c.Real("params.lifelong.tau");
-  s.lifelong.k = static_cast<int>(c.Int("params.lifelong.k"));
-  s.lifelong.same_position = c.Real("params.lifelong.same_position");
-  s.lifelong.thres = c.Real("params.lifelong.thres");
-  s.lifelong.alpha = c.Real("params.lifelong.alpha");
-  s.lifelong.top_m = static_cast<int>(c.Int("params.lifelong.top_m"));
-  s.found_radius = c.Real("params.search.found_radius");
-  s.trials = static_cast<int>(c.Int("params.search.trials"));
-  s.revisit = c.Bool("params.revisit.enabled");
-  s.revisit_variant.move_prob = c.Real("params.revisit.move_prob");
-  s.revisit_variant.remove_prob = c.Real("params.revisit.remove_prob");
-  s.revisit_variant.min_changes = static_cast<int>(c.Int("params.revisit.min_changes"));
-  s.revisit_variant.seed = DeriveSeed(c.seed(), "revisit");
-  s.seed = c.seed();
-  for (const std::string& e : {s.home.Check(), s.tour.Check(), s.sliding.Check(), s.region.Check(),
-                               s.cpc.Check(), s.subimage.Check(), s.detector.Check(),
-                               s.oracle.Check(), s.lifelong.Check(), s.revisit_variant.Check()})
-    if (!e.empty()) throw ConfigError("params: " + e);
-  return s;
-}
-
-sem::BowLabellerOptions BowFrom(const JobContext& c) {
-  sem::BowLabellerOptions o;
-  o.dictionary.size = static_cast<int>(c.Int("params.bow.dictionary"));
-  o.dictionary.seed = static_cast<uint64_t>(c.Int("params.train.seed"));
-  o.svm.c = c.Real("params.bow.svm_c");
-  o.temperature = c.Real("params.bow.temperature");
-  o.threads = c.threads();
-  if (auto e = o.Check(); !e.empty()) throw ConfigError("params.bow: " + e);
-  return o;
-}
-
 // The labeller trained on crops of other homes (seeds params.train.homes), a cached stage.
-sem::BowSvmLabeller TrainedLabeller(JobContext& ctx, const Setup& setup) {
-  const sem::BowLabellerOptions bo = BowFrom(ctx);
+sem::BowSvmLabeller TrainedLabeller(JobContext& ctx, const ch4::Chapter4Options& o) {
+  const Setup& setup = o.setup;
+  const sem::BowLabellerOptions& bo = o.bow;
   StageSpec spec;
   spec.name = "ch4_bow_labeller";
   for (const auto& [key, v] : ctx.params())
@@ -115,10 +44,8 @@ sem::BowSvmLabeller TrainedLabeller(JobContext& ctx, const Setup& setup) {
   const Artifact art = ctx.Stage(spec, [&]() -> std::string {
     std::vector<ImageU8> crops;
     std::vector<int> labels;
-    synth::ViewOptions vo;
-    vo.per_object = static_cast<int>(ctx.Int("params.train.per_object"));
-    vo.background = static_cast<int>(ctx.Int("params.train.background"));
-    for (int64_t seed : ctx.IntList("params.train.homes")) {
+    synth::ViewOptions vo = o.views;
+    for (int64_t seed : o.train_homes) {
       if (static_cast<uint64_t>(seed) == setup.home.seed)
         throw ConfigError("params.train.homes: must not contain the test home's dataset.seed");
       synth::HomeOptions ho;
@@ -191,7 +118,9 @@ class Chapter4 : public Experiment {
 };
 
 json Chapter4::RunJob(JobContext& ctx) const {
-  const Setup setup = SetupFrom(ctx);
+  const ch4::Chapter4Options options =
+      ch4::Chapter4FromParams(ctx.params(), ctx.seed(), ctx.threads());
+  const Setup& setup = options.setup;
   const synth::HomeLayout layout = synth::MakeHomeLayout(setup.home);
   const synth::HomeScene scene = synth::BuildHomeScene(layout, setup.appearance_seed);
   sem::VoxelMapOptions mo = setup.map;
@@ -208,7 +137,7 @@ json Chapter4::RunJob(JobContext& ctx) const {
   sem::LifelongLocaliser loc(setup.lifelong, tracked);
   std::unique_ptr<sem::BowSvmLabeller> bow;
   if (setup.labeller == sem::LabellerKind::kBowSvm)
-    bow = std::make_unique<sem::BowSvmLabeller>(TrainedLabeller(ctx, setup));
+    bow = std::make_unique<sem::BowSvmLabeller>(TrainedLabeller(ctx, options));
   std::vector<int> last_visit(3, -1);
   for (size_t v = 0; v < setup.tour.room_order.size(); ++v)
     last_visit[static_cast<size_t>(setup.tour.room_order[v])] = static_cast<int>(v);
