@@ -2,4 +2,4 @@
 # object localisation on the synthetic home of core/synth (home.h).
 hribench_experiment_folder(chapter4
   DEPS hribench_core_semantic hribench_core_synth hribench_core_image hribench_core_cloud
-  TEST_LIBS hribench_core_semantic hribench_core_synth)
+  TEST_LIBS hribench_chapter4 hribench_core_semantic hribench_core_synth)

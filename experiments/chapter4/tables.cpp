@@ -1,4 +1,4 @@
-// Tables, plots and findings of the chapter4 experiment.
+// Tables of the chapter4 experiment; Aggregate adds the claims and plots (findings.cpp).
 #include "experiments/chapter4/tables.h"
 
 #include <algorithm>
@@ -310,13 +310,13 @@ AggregateOutput Aggregate(const std::vector<JobOutcome>& outcomes) {
       ++failed;
       continue;
     }
-    jobs.push_back({o.result.at("segmenter"), o.result.at("labeller"), &o.result});
+    jobs.push_back({o.result.at("segmenter"), o.result.at("labeller"), &o.result, &o.params});
   }
   SegmentationTables(jobs, &out);
   MapTables(jobs, &out);
   LocalisationTables(jobs, &out);
   UpdateTimeTable(jobs, &out);
-  Findings(jobs, &out);
+  Claims(jobs, &out);
   Plots(jobs, &out);
   if (failed) out.findings.push_back(StrCat(failed, " job(s) failed; see the run log."));
   return out;

@@ -14,6 +14,7 @@ namespace hribench::exp::ch4 {
 struct Job {
   std::string seg, lab;
   const nlohmann::json* r;
+  const ParamMap* p = nullptr;  // the job's resolved parameters
 };
 
 inline double Num(const nlohmann::json& j, const char* k) {
@@ -22,8 +23,9 @@ inline double Num(const nlohmann::json& j, const char* k) {
 }
 inline double Ratio(double a, double b) { return b > 0 ? a / b : std::nan(""); }
 
-// Thesis statements checked (held / not held) and the figures (Fig. 4.8 / 4.10 style).
-void Findings(const std::vector<Job>& jobs, AggregateOutput* out);
+// The thesis's statements as claims (with the SYNTHETIC / stand-in warning) and the figures
+// (Fig. 4.8 / 4.10 style).
+void Claims(const std::vector<Job>& jobs, AggregateOutput* out);
 void Plots(const std::vector<Job>& jobs, AggregateOutput* out);
 
 }  // namespace hribench::exp::ch4
