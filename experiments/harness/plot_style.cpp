@@ -56,6 +56,15 @@ const std::vector<std::pair<std::string, std::string>>& Palette() {
       {"random views", "#117733"},
       {"kinect", "#332288"},
       {"space time", "#999933"},
+      // Chapter 4 semantic classes (Table 4.1), one colour each in Figs. 4.8 and 4.10.
+      {"coffee_mug", "#ee6677"},
+      {"water_bottle", "#4477aa"},
+      {"espresso_maker", "#aa3377"},
+      {"laptop", "#228833"},
+      {"table", "#994f00"},
+      {"couch", "#ccbb44"},
+      {"chair", "#66ccee"},
+      {"other", "#bbbbbb"},
       // The thesis's own values.
       {"thesis", "#000000"},
   };

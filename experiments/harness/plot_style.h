@@ -15,7 +15,8 @@ namespace hribench::exp {
 //   5/8 descriptors and detectors: SBP, SHOT, FPFH, SI, ISS, Harris3D, "SBP (RF)";
 //   8 pipelines: sbp_ransac, fpfh_ransac, fpfh_prerejective, ...;  7 trackers: nn, kalman;
 //   3 sources and combinations: visual, depth, DLC, CLC, PCA;  5 datasets: Retrieval, Random
-//   Views, Kinect, Space Time;  thesis values: "Thesis".
+//   Views, Kinect, Space Time;  4 semantic classes: coffee_mug, water_bottle, ...;
+//   thesis values: "Thesis".
 std::string MethodColor(const std::string& key);
 
 // Colour of the thesis's own values (markers or bars beside ours).

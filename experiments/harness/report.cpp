@@ -164,8 +164,8 @@ figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ddd}
 .lead{margin-top:0}
 .wide{overflow-x:auto}
 table.claims{width:100%;font-size:.84em;line-height:1.3}table.claims td{overflow-wrap:break-word}
-table.claims td:nth-child(1){white-space:nowrap}table.claims td:nth-child(2){width:30%}
-table.claims td:nth-child(3){width:15%}table.claims td:nth-child(4){width:25%}
+table.claims td:nth-child(1){white-space:nowrap}table.claims td:nth-child(2){width:24%}
+table.claims td:nth-child(3){width:12%}table.claims td:nth-child(4){width:26%}
 .sec{color:#666;font-size:.92em}
 .v{display:inline-block;padding:.05em .5em;border-radius:.8em;font-weight:bold;white-space:nowrap}
 .v.holds{background:#d4f4dd;color:#146c2e}.v.fails{background:#fde2e1;color:#a51d2d}
