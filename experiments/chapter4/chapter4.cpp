@@ -36,9 +36,18 @@ sem::BowSvmLabeller TrainedLabeller(JobContext& ctx, const ch4::Chapter4Options&
   const sem::BowLabellerOptions& bo = o.bow;
   StageSpec spec;
   spec.name = "ch4_bow_labeller";
+  // Segment-like crops depend on the segmenter and the tour as well.
+  const auto segment_key = [&](const std::string& key) {
+    if (o.train_segment_frames == 0) return false;
+    for (const char* p : {"params.segmenter", "params.sliding.", "params.region.", "params.cpc.",
+                          "params.subimage.", "params.detector.", "dataset.frames", "dataset.fps"})
+      if (key.rfind(p, 0) == 0) return true;
+    return false;
+  };
   for (const auto& [key, v] : ctx.params())
     if (key.rfind("params.bow.", 0) == 0 || key.rfind("params.train.", 0) == 0 ||
-        key == "dataset.image_scale")  // the crops are rendered with the tour's camera
+        key == "dataset.image_scale" ||  // the crops are rendered with the tour's camera
+        segment_key(key))
       spec.params[key] = v;
   spec.code_version = "2";  // 2: balanced training views
   const Artifact art = ctx.Stage(spec, [&]() -> std::string {
@@ -52,6 +61,14 @@ sem::BowSvmLabeller TrainedLabeller(JobContext& ctx, const ch4::Chapter4Options&
       ho.seed = static_cast<uint64_t>(seed);
       const synth::HomeScene S = synth::BuildHomeScene(
           synth::MakeHomeLayout(ho), DeriveSeed(static_cast<uint64_t>(seed), "look"));
+      if (o.train_segment_frames > 0) {
+        Setup train = setup;
+        train.tour.seed = static_cast<uint64_t>(seed);
+        ch4::SegmentCrops(S, train, o.train_segment_frames,
+                          DeriveSeed(static_cast<uint64_t>(seed), "train_tour"), ctx.threads(),
+                          &crops, &labels);
+        continue;
+      }
       const synth::HomeRenderer R(S);
       vo.seed = static_cast<uint64_t>(seed);
       for (auto& v : synth::RenderObjectViews(R, vo, setup.tour.kinect, setup.tour.exposure_gain,

@@ -4,6 +4,8 @@
 // home` byte-identical for the same seed, a config error naming the field.
 #include <algorithm>
 #include <catch.hpp>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/util/fs.h"
@@ -65,6 +67,29 @@ TEST_CASE("chapter4 end to end on a tiny synthetic tour") {
   CHECK(!CsvCell(summary, "cpc,oracle,log_odds,tour", "observed").empty());
   CHECK(CsvCell(summary, "cpc,oracle,thesis,tour", "observed") ==
         CsvCell(summary, "cpc,oracle,counting,tour", "observed"));
+  // claims.json agrees with the tables it links: the sub-image counts and their 30% verdict, the
+  // oracle-only run named as such, a claim whose jobs are missing not checked.
+  const nlohmann::json claims = nlohmann::json::parse(ReadFile(tmp.path + "/run1/claims.json"));
+  std::map<std::string, nlohmann::json> by_claim;
+  for (const auto& c : claims.at("claims")) by_claim[c.at("claim").get<std::string>()] = c;
+  REQUIRE(by_claim.count("# Subimages per frame"));
+  const nlohmann::json& sc = by_claim["# Subimages per frame"];
+  CHECK(sc.at("link") == "table_4_2_subimages");
+  const std::string ours = sc.at("ours");
+  CHECK(ours.find("sliding window " + CsvCell(sub, "sliding_window,oracle",
+                                              "subimages_per_frame")) != std::string::npos);
+  CHECK(ours.find("CPC " + CsvCell(sub, "cpc,oracle", "subimages_per_frame")) != std::string::npos);
+  const bool all_within = CsvCell(sub, "sliding_window,oracle", "within_30") == "yes" &&
+                          CsvCell(sub, "cpc,oracle", "within_30") == "yes";
+  CHECK(sc.at("verdict") == (all_within ? "holds" : "does not hold"));
+  REQUIRE(by_claim.count("3D methods are able to detect smaller objects (like coffee mugs)"));
+  CHECK(by_claim["3D methods are able to detect smaller objects (like coffee mugs)"]
+            .at("ours")
+            .get<std::string>()
+            .rfind("ORACLE labeller (UPPER BOUND) only", 0) == 0);
+  REQUIRE(by_claim.count("YOLO produces fewer false positives than the other methods"));
+  CHECK(by_claim["YOLO produces fewer false positives than the other methods"].at("verdict") ==
+        "not checked");
   // `hribench data home`: same seed, same bytes; visit 2 lists its changes.
   for (const char* d : {"/home1", "/home2"}) {
     r = testing::RunHribench("data home frames=2 visits=2 image_scale=0.5 --out " + tmp.path + d);

@@ -20,6 +20,11 @@ struct Chapter4Options {
   // labeller itself (dictionary.seed = params.train.seed).
   std::vector<int64_t> train_homes = {101, 102, 103};
   synth::ViewOptions views;
+  // > 0: train on segment-like crops instead of the rendered object views: this many frames of
+  // each training home's tour, segmented by the job's segmenter (SegmentCrops). 0: the rendered
+  // views. Small profile, Eq. 4.3 mean IoU after the tour, 0 -> 30: sliding window 0.0002 ->
+  // 0.0114, detector 0.0018 -> 0.0371, CPC 0.0256 -> 0.0687, RGS 0.0301 -> 0.0989.
+  int train_segment_frames = 30;
   semantic::BowLabellerOptions bow;
   // Chapter 4's defaults where they differ from core's: 0.1 m bins, 8 views per object, a
   // changed home on the revisit, dictionary seed 1.

@@ -112,6 +112,9 @@ void BindChapter4Options(ParamBinder& b, Chapter4Options* o) {
             "seeds of the homes whose rendered crops train the bow_svm labeller");
   b.Int("params.train.per_object", &o->views.per_object, 1, 1000, "views per object");
   b.Int("params.train.background", &o->views.background, 0, 10000, "'other' crops per room");
+  b.Int("params.train.segment_frames", &o->train_segment_frames, 0, 100000,
+        "0: train on rendered object views; n > 0: on the sub-images the job's segmenter cuts "
+        "from n frames of each training home's tour (labelled by their majority instance)");
   b.Int("params.train.seed", &o->bow.dictionary.seed, 0, 1e9, "dictionary k-means seed");
   b.Int("params.bow.dictionary", &o->bow.dictionary.size, 2, 10000, "|D| visual words");
   b.Real("params.bow.svm_c", &o->bow.svm.c, 1e-4, 1e6, "C-SVC cost");

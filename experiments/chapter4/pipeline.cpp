@@ -34,23 +34,8 @@ FrameOut ProcessFrame(const synth::HomeRenderer& renderer, const Setup& setup,
       synth::DepthToOrganisedCloud(fr.depth_mm, fr.rgb, setup.tour.kinect.camera);
   out.render_s = t.Seconds();
   t.Restart();
-  std::vector<sem::Segment> segs;
-  switch (setup.segmenter) {
-    case sem::SegmenterKind::kSlidingWindow:
-      segs = sem::SlidingWindowSegments(cloud, setup.sliding);
-      break;
-    case sem::SegmenterKind::kRegionGrowing:
-      segs = sem::ClustersToSegments(cloud, sem::RegionGrowingClusters(cloud, setup.region),
-                                     setup.subimage);
-      break;
-    case sem::SegmenterKind::kCpc:
-      segs = sem::ClustersToSegments(cloud, sem::CpcClusters(cloud, setup.cpc), setup.subimage);
-      break;
-    case sem::SegmenterKind::kDetector:
-      segs = sem::DetectorStandInSegments(cloud, fr.instance, detectable, setup.detector,
-                                          DeriveSeed(tour_seed, StrCat("det", f)));
-      break;
-  }
+  const std::vector<sem::Segment> segs =
+      SegmentFrame(cloud, fr.instance, setup, detectable, DeriveSeed(tour_seed, StrCat("det", f)));
   out.segment_s = t.Seconds();
   out.subimages = segs.size();
   // Ground truth of each segment (not timed: not part of the system).
@@ -102,6 +87,64 @@ FrameOut ProcessFrame(const synth::HomeRenderer& renderer, const Setup& setup,
 }
 
 }  // namespace
+
+std::vector<sem::Segment> SegmentFrame(const PointCloud& cloud,
+                                       const std::vector<int16_t>& instance, const Setup& setup,
+                                       const std::vector<bool>& detectable, uint64_t seed) {
+  switch (setup.segmenter) {
+    case sem::SegmenterKind::kSlidingWindow:
+      return sem::SlidingWindowSegments(cloud, setup.sliding);
+    case sem::SegmenterKind::kRegionGrowing:
+      return sem::ClustersToSegments(cloud, sem::RegionGrowingClusters(cloud, setup.region),
+                                     setup.subimage);
+    case sem::SegmenterKind::kCpc:
+      return sem::ClustersToSegments(cloud, sem::CpcClusters(cloud, setup.cpc), setup.subimage);
+    case sem::SegmenterKind::kDetector:
+      return sem::DetectorStandInSegments(cloud, instance, detectable, setup.detector, seed);
+  }
+  return {};
+}
+
+void SegmentCrops(const synth::HomeScene& scene, const Setup& setup, int frames, uint64_t seed,
+                  int threads, std::vector<ImageU8>* crops, std::vector<int>* labels) {
+  const synth::HomeRenderer renderer(scene);
+  const std::vector<synth::HomePose> poses = synth::PlanHomeTour(scene.layout, setup.tour);
+  std::vector<bool> detectable;
+  for (const auto& t : scene.truth) detectable.push_back(t.cls != synth::HomeClass::kOther);
+  const int n = std::max(1, std::min(frames, static_cast<int>(poses.size())));
+  std::vector<std::vector<std::pair<ImageU8, int>>> per(static_cast<size_t>(n));
+  ParallelFor(static_cast<size_t>(n), threads, [&](size_t k) {
+    const size_t f = k * poses.size() / static_cast<size_t>(n);
+    const synth::HomeFrame fr = renderer.Render(poses[f].T_world_camera, setup.tour.kinect,
+                                                setup.tour.exposure_gain, DeriveSeed(seed, f));
+    const PointCloud cloud =
+        synth::DepthToOrganisedCloud(fr.depth_mm, fr.rgb, setup.tour.kinect.camera);
+    for (const sem::Segment& s :
+         SegmentFrame(cloud, fr.instance, setup, detectable, DeriveSeed(seed, StrCat("det", f)))) {
+      const sem::SegmentTruth t = sem::TruthOfSegment(s, fr.instance);
+      const int cls = t.instance < 0
+                          ? static_cast<int>(sem::SemanticClass::kOther)
+                          : static_cast<int>(scene.truth[static_cast<size_t>(t.instance)].cls);
+      ImageU8 crop(s.x1 - s.x0 + 1, s.y1 - s.y0 + 1, 3);
+      for (int v = s.y0; v <= s.y1; ++v)
+        for (int u = s.x0; u <= s.x1; ++u)
+          for (int c = 0; c < 3; ++c) crop.at(u - s.x0, v - s.y0, c) = fr.rgb.at(u, v, c);
+      per[k].emplace_back(std::move(crop), cls);
+    }
+  });
+  const int other = static_cast<int>(sem::SemanticClass::kOther);
+  size_t objects = 0, others = 0;
+  for (const auto& v : per)
+    for (const auto& [img, cls] : v) (cls == other ? others : objects) += 1;
+  const size_t keep_every = objects > 0 && others > objects ? (others + objects - 1) / objects : 1;
+  size_t i = 0;
+  for (auto& v : per)
+    for (auto& [img, cls] : v) {
+      if (cls == other && (i++ % keep_every) != 0) continue;
+      crops->push_back(std::move(img));
+      labels->push_back(cls);
+    }
+}
 
 void RunTour(const synth::HomeScene& scene, const Setup& setup, const sem::BowSvmLabeller* bow,
              const sem::SemanticVoxelMap& grid, double time_offset, uint64_t tour_seed, int threads,

@@ -63,6 +63,19 @@ struct TourStats {
   double render_s = 0, segment_s = 0, predict_s = 0;  // sums over frames
 };
 
+// Segments one rendered frame with setup.segmenter (the detector stand-in reads `instance`).
+std::vector<semantic::Segment> SegmentFrame(const PointCloud& cloud,
+                                            const std::vector<int16_t>& instance,
+                                            const Setup& setup, const std::vector<bool>& detectable,
+                                            uint64_t seed);
+
+// Segment-like training crops: every processed frame (`frames` of them, evenly spaced over the
+// tour) of `scene`'s tour is segmented with setup.segmenter, and each sub-image is cut out and
+// labelled with the class of its majority instance (background: other). 'other' crops are kept
+// at most as many as the object crops (every n-th, deterministic).
+void SegmentCrops(const synth::HomeScene& scene, const Setup& setup, int frames, uint64_t seed,
+                  int threads, std::vector<ImageU8>* crops, std::vector<int>* labels);
+
 // Renders and processes the tour over `scene`: frames are rendered, segmented and labelled
 // `threads` at a time, and `sink` receives each frame's observations in frame order (so the
 // map and list updates, done by the sink, do not depend on `threads`). `time_offset` is added to
