@@ -3,7 +3,8 @@
 # 96) at 320x240 (dataset.image_scale 0.5), and again after objects were moved/removed. The
 # processed frames are 32 s apart, so the short-term window is widened to 100 s and k lowered to 2
 # (the thesis's 2 s and 3 are the defaults and chapter4.yaml's). The labeller trains on one other
-# home. About two minutes on two cores.
+# home (segment crops of 30 frames of its tour, one labeller per segmenter). About five minutes
+# on two cores from an empty cache.
 experiment: chapter4
 description: "Semantic maps and lifelong localisation on a synthetic home (small profile)"
 dataset:
