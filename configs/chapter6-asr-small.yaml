@@ -8,6 +8,9 @@ dataset:
 params:
   timing_repeats: 1
 sweep:
+  # ps_jsgf decodes at ~4x real time here (45 s for 5 utterances): left to the full profile; the
+  # grammar decoder is tested in core/speech/jsgf_test.
+  params.asr: [ps_generic, ps_domain]
   dataset.voice: ["flite:slt"]
   dataset.condition: [clean, snr10]
 outputs:

@@ -14,6 +14,7 @@
 
 #include "core/speech/audio.h"
 #include "core/speech/huric.h"
+#include "core/speech/jsgf.h"
 #include "core/speech/ngram.h"
 #include "core/speech/nlu_score.h"
 #include "core/speech/parser.h"
@@ -40,6 +41,7 @@ std::string NluLabel(const std::string& nlu) {
 }
 std::string AsrLabel(const std::string& asr) {
   if (asr == "gold") return "Gold";
+  if (asr == "ps_jsgf") return "pocketsphinx, JSGF grammar of the domain";
   return asr == "ps_generic" ? "pocketsphinx, generic en-us LM" : "pocketsphinx, domain trigram LM";
 }
 
@@ -264,6 +266,20 @@ class Chapter6Experiment : public Experiment {
       WriteFileAtomic(lm.string(), lm_text);
       po.lm = lm.string();
       input_hashes.push_back(Sha256Hex(lm_text));
+    } else if (asr == "ps_jsgf") {
+      // A grammar of the training subsets' commands (core/speech/jsgf.h: templates with one rule
+      // per frame-element type); out-of-dictionary templates and fillers are dropped.
+      JsgfStats js;
+      const std::string gram = TrainJsgf(train, DictionaryWords(po.dict), &js);
+      const fs::path path =
+          fs::path(ctx.run_dir()) / "lm" / StrCat("grammar-", corpus.name, ".gram");
+      fs::create_directories(path.parent_path());
+      WriteFileAtomic(path.string(), gram);
+      po.jsgf = path.string();
+      input_hashes.push_back(Sha256Hex(gram));
+      ctx.Log(StrCat("JSGF grammar of ", js.commands, " commands: ", js.templates, " templates (",
+                     js.dropped_templates, " dropped), ", js.rules, " rules, ", js.fillers,
+                     " fillers (", js.dropped_fillers, " dropped)"));
     }
     const StageSpec spec{"ps_decode", {{"asr", Value(asr)}}, input_hashes, "1"};
     const Artifact a = ctx.Stage(spec, [&] {
@@ -433,7 +449,8 @@ class Chapter6Experiment : public Experiment {
     t62.notes =
         "Stand-ins: the audio is text-to-speech (espeak-ng, flite; `hribench data speech`), the "
         "recogniser pocketsphinx 5prealpha with the en-us acoustic model; the domain LM is a "
-        "trigram of the other HuRIC subsets' commands (leave-one-subset-out). WER by our "
+        "trigram and the JSGF grammar (core/speech/jsgf.h) are learned from the other HuRIC "
+        "subsets' commands (leave-one-subset-out). WER by our "
         "alignment (checked against NIST sclite in wer_test).";
     t62.columns = {{"asr", "ASR", 0, ""},         {"rc_wer", "RC WER", 1, "%"},
                    {"rc_ser", "RC SER", 1, "%"},  {"gg_wer", "GG WER", 1, "%"},

@@ -6,7 +6,7 @@ namespace {
 using namespace hribench::speech;
 
 const std::vector<std::string> kNlu = {"ursus", "floor"};
-const std::vector<std::string> kAsr = {"gold", "ps_generic", "ps_domain"};
+const std::vector<std::string> kAsr = {"gold", "ps_generic", "ps_domain", "ps_jsgf"};
 
 }  // namespace
 
@@ -29,8 +29,9 @@ void BindChapter6Options(ParamBinder& b, Chapter6Options* o) {
             "left out (leave-one-subset-out)");
   b.Choice("params.asr", &o->asr, kAsr,
            "transcription source: gold = the corpus's transcriptions (Table 6.3, row Gold); "
-           "ps_generic / ps_domain = pocketsphinx with its generic en-us LM / a trigram LM of the "
-           "training subsets' commands (stand-ins for the thesis's Google, IBM, Bing)");
+           "ps_generic / ps_domain / ps_jsgf = pocketsphinx with its generic en-us LM / a trigram "
+           "LM / a JSGF grammar learned from the training subsets' commands (stand-ins for the "
+           "thesis's Google, IBM, Bing)");
   b.Choice("params.nlu", &o->nlu, kNlu,
            "ursus: our URSUS-style rule parser (6.2.2); floor: every lexicon verb -> its frame");
   b.Real("params.ursus.attach_threshold", &o->ursus.attach_threshold, 0.0, 1.0,
