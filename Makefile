@@ -111,6 +111,7 @@ reproduce-chapter8: data-chapter5
 
 reproduce-chapter7: data-chapter7
 	$(call run_chapter,chapter7)
+	$(call run_chapter,chapter7-welcoming)
 
 # Chapter 4 renders its SYNTHETIC home on the fly (core/synth/home.h): no data step.
 reproduce-chapter4: build
