@@ -24,6 +24,12 @@
 #include "experiments/harness/experiment.h"
 
 namespace hribench::exp {
+
+// Stages of this file and their code versions (StageVersion: a bump also reruns the jobs that
+// used the stage).
+namespace {
+const StageVersion kBowLabellerStage{"ch4_bow_labeller", "2"};
+}  // namespace
 namespace {
 
 namespace sem = hribench::semantic;
@@ -35,7 +41,7 @@ sem::BowSvmLabeller TrainedLabeller(JobContext& ctx, const ch4::Chapter4Options&
   const Setup& setup = o.setup;
   const sem::BowLabellerOptions& bo = o.bow;
   StageSpec spec;
-  spec.name = "ch4_bow_labeller";
+  spec.name = kBowLabellerStage.name;
   // Segment-like crops depend on the segmenter and the tour as well.
   const auto segment_key = [&](const std::string& key) {
     if (o.train_segment_frames == 0) return false;
@@ -49,7 +55,7 @@ sem::BowSvmLabeller TrainedLabeller(JobContext& ctx, const ch4::Chapter4Options&
         key == "dataset.image_scale" ||  // the crops are rendered with the tour's camera
         segment_key(key))
       spec.params[key] = v;
-  spec.code_version = "2";  // 2: balanced training views
+  spec.code_version = kBowLabellerStage.version;  // 2: balanced training views
   const Artifact art = ctx.Stage(spec, [&]() -> std::string {
     std::vector<ImageU8> crops;
     std::vector<int> labels;

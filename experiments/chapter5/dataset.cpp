@@ -12,6 +12,12 @@
 #include "experiments/chapter5/stages.h"
 
 namespace hribench::exp::ch5 {
+
+// Stages of this file and their code versions (StageVersion: a bump also reruns the jobs that
+// used the stage).
+namespace {
+const StageVersion kDataSanityStage{"data_sanity", "1"};
+}  // namespace
 namespace {
 
 using json = nlohmann::json;
@@ -27,7 +33,7 @@ json StageSanity(JobContext& ctx, const cloud::BenchmarkDataset& ds, size_t si,
   const cloud::BenchmarkScene& scene = ds.scenes[si];
   eval::InstanceSanityOptions o;
   o.mesh_resolution = ds.mesh_resolution;
-  StageSpec spec{"data_sanity",
+  StageSpec spec{kDataSanityStage.name,
                  {{"normal_radius", Value(normal_radius)},
                   {"box_margin_mr", Value(o.box_margin_mr)},
                   {"overlap_mr", Value(o.overlap_mr)},
@@ -38,7 +44,7 @@ json StageSanity(JobContext& ctx, const cloud::BenchmarkDataset& ds, size_t si,
                   {"mr", Value(o.mesh_resolution)}},
                  {scene_hash, StrCat(scene.faces.size(), " ", scene.cloud.normals.size(), " ",
                                      scene.viewpoint.transpose())},
-                 "1"};
+                 kDataSanityStage.version};
   for (const auto& inst : scene.instances) {
     const int m = inst.model_index;
     if ((*model_hash)[m].empty()) (*model_hash)[m] = CloudHash(ds.models[m].mesh.vertices);

@@ -8,6 +8,15 @@
 
 namespace hribench::exp::ch5 {
 
+// Stages of this file and their code versions (StageVersion: a bump also reruns the jobs that
+// used the stage).
+namespace {
+const StageVersion kCandidatesStage{"sbp_candidates", "1"};
+const StageVersion kIssStage{"iss3d_keypoints", "1"};
+const StageVersion kHarrisStage{"harris3d_keypoints", "1"};
+const StageVersion kDescriptorsStage{"descriptors", "1"};
+}  // namespace
+
 namespace f3 = hribench::features3d;
 namespace k3 = hribench::keypoints3d;
 using Eigen::Vector3f;
@@ -40,12 +49,12 @@ std::vector<Vector3f> Gather(const std::vector<Vector3f>& pts, const std::vector
 // U_T candidates of an SBP detector variant on one cloud.
 k3::SbpCandidates StageCandidates(JobContext& ctx, const Cloud& c, k3::SbpDetectorVariant v,
                                   double R, int min_nb, double* seconds) {
-  StageSpec spec{"sbp_candidates",
+  StageSpec spec{kCandidatesStage.name,
                  {{"variant", Value(k3::SbpDetectorVariantName(v))},
                   {"radius", Value(R)},
                   {"min_neighbours", Value(min_nb)}},
                  {c.hash},
-                 "1"};
+                 kCandidatesStage.version};
   const Artifact a = ctx.Stage(spec, [&] {
     k3::SbpDetectorOptions o;
     o.variant = v;
@@ -94,7 +103,8 @@ std::vector<int> StagePclKeypoints(JobContext& ctx, const Chapter5Options& o, co
     harris.threshold = o.harris.threshold;
     p = {{"radius", Value(harris.radius)}, {"threshold", Value(harris.threshold)}};
   }
-  StageSpec spec{method == "det_iss" ? "iss3d_keypoints" : "harris3d_keypoints", p, {c.hash}, "1"};
+  const StageVersion& stage = method == "det_iss" ? kIssStage : kHarrisStage;
+  StageSpec spec{stage.name, p, {c.hash}, stage.version};
   const Artifact a = ctx.Stage(spec, [&] {
     Timer t;
     const std::vector<int> kp = method == "det_iss" ? k3::DetectIss3d(*c.points, iss)
@@ -111,6 +121,8 @@ std::vector<int> StagePclKeypoints(JobContext& ctx, const Chapter5Options& o, co
 
 std::vector<Vector3f> StageNormals(JobContext& ctx, const Cloud& c, double radius) {
   const bool faces = c.faces && !c.faces->empty();
+  // Not a StageVersion: "normals" is at version 1 for meshes and 2 otherwise (a declaration is
+  // one version per name), so reruns of jobs after a change here need --force.
   StageSpec spec{"normals", {{"radius", Value(radius)}}, {c.hash}, "1"};
   const bool by_file = !faces && c.file_normals && !c.file_normals->empty();
   if (faces) {
@@ -143,10 +155,10 @@ Descriptors StageDescriptors(JobContext& ctx, const Cloud& c, const std::vector<
                              int min_nb) {
   std::vector<Vector3f> normals;  // PCL descriptors only; a stage of its own (not nested)
   if (method != "desc_sbp") normals = StageNormals(ctx, c, normal_radius);
-  StageSpec spec{"descriptors",
+  StageSpec spec{kDescriptorsStage.name,
                  {{"method", Value(method)}, {"radius", Value(R)}, {"min_nb", Value(min_nb)}},
                  {c.hash, IndicesHash(idx)},
-                 "1"};
+                 kDescriptorsStage.version};
   if (method != "desc_sbp") spec.params["normal_radius"] = Value(normal_radius);
   const Artifact a = ctx.Stage(spec, [&] {
     Writer w;

@@ -29,6 +29,12 @@
 #include "experiments/harness/home.h"
 
 namespace hribench::exp {
+
+// Stages of this file and their code versions (StageVersion: a bump also reruns the jobs that
+// used the stage).
+namespace {
+const StageVersion kDecodeStage{"ps_decode", "1"};
+}  // namespace
 namespace {
 
 namespace fs = std::filesystem;
@@ -281,7 +287,8 @@ class Chapter6Experiment : public Experiment {
                      js.dropped_templates, " dropped), ", js.rules, " rules, ", js.fillers,
                      " fillers (", js.dropped_fillers, " dropped)"));
     }
-    const StageSpec spec{"ps_decode", {{"asr", Value(asr)}}, input_hashes, "1"};
+    const StageSpec spec{
+        kDecodeStage.name, {{"asr", Value(asr)}}, input_hashes, kDecodeStage.version};
     const Artifact a = ctx.Stage(spec, [&] {
       PocketsphinxRecognizer rec(po);
       std::string data;

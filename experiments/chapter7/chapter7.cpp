@@ -30,6 +30,12 @@
 #include "experiments/harness/params.h"
 
 namespace hribench::exp {
+
+// Stages of this file and their code versions (StageVersion: a bump also reruns the jobs that
+// used the stage).
+namespace {
+const StageVersion kDetectionsStage{"ch7_detections", "1"};
+}  // namespace
 namespace {
 
 namespace fs = std::filesystem;
@@ -182,13 +188,13 @@ class Chapter7 : public Experiment {
 
     // --- stage: detections of every frame (shared by the trackers).
     StageSpec spec;
-    spec.name = "ch7_detections";
+    spec.name = kDetectionsStage.name;
     for (const auto& [key, v] : ctx.params())
       if (key.rfind("params.detector.", 0) == 0 || key == "params.clustering" ||
           key == "params.background_frames")
         spec.params[key] = v;
     spec.input_hashes = {SequenceHash(seq)};
-    spec.code_version = "1";
+    spec.code_version = kDetectionsStage.version;
     const Artifact art = ctx.Stage(spec, [&] {
       Timer total;
       pp::BackgroundModel bg(det.background);

@@ -48,6 +48,15 @@
 #include "experiments/harness/experiment.h"
 
 namespace hribench::exp {
+
+// Stages of this file and their code versions (StageVersion: a bump also reruns the jobs that
+// used the stage).
+namespace {
+const StageVersion kKeypointsStage{"ch8_keypoints", "1"};
+const StageVersion kNormalsStage{"ch8_normals", "1"};
+const StageVersion kDescriptorsStage{"ch8_descriptors", "1"};
+const StageVersion kCoarseStage{"ch8_coarse", "1"};
+}  // namespace
 namespace {
 
 namespace f3 = hribench::features3d;
@@ -97,10 +106,10 @@ class Chapter8 : public Experiment {
 // SBP keypoints (grid variant), at most `max` evenly strided.
 std::vector<int> StageKeypoints(JobContext& ctx, const CloudRef& c, double R,
                                 const std::string& rule, int max, double* secs) {
-  StageSpec spec{"ch8_keypoints",
+  StageSpec spec{kKeypointsStage.name,
                  {{"radius", Value(R)}, {"rule", Value(rule)}, {"max", Value(max)}},
                  {c.hash},
-                 "1"};
+                 kKeypointsStage.version};
   const Artifact a = ctx.Stage(spec, [&] {
     Timer t;
     k3::SbpDetectorOptions o;
@@ -122,12 +131,12 @@ std::vector<int> StageKeypoints(JobContext& ctx, const CloudRef& c, double R,
 }
 
 std::vector<Vector3f> StageNormals(JobContext& ctx, const CloudRef& c, double radius) {
-  StageSpec spec{"ch8_normals",
+  StageSpec spec{kNormalsStage.name,
                  {{"radius", Value(radius)},
                   {"viewpoint", Value(StrCat(c.viewpoint.transpose()))},
                   {"faces", Value(static_cast<int64_t>(c.faces.size()))}},
                  {c.hash},
-                 "1"};
+                 kNormalsStage.version};
   const Artifact a = ctx.Stage(spec, [&] {
     Writer w;
     w.Vec(f3::ComputeOrientedNormals(c.points, c.faces, {radius, c.viewpoint}));
@@ -147,10 +156,10 @@ struct Desc {
 
 Desc StageDescriptors(JobContext& ctx, const CloudRef& c, const std::vector<int>& kp,
                       const std::string& type, double R, double normal_radius) {
-  StageSpec spec{"ch8_descriptors",
+  StageSpec spec{kDescriptorsStage.name,
                  {{"type", Value(type)}, {"radius", Value(R)}},
                  {c.hash, Hash(kp.data(), kp.size() * sizeof(int))},
-                 "1"};
+                 kDescriptorsStage.version};
   if (type != "sbp") spec.params["normal_radius"] = Value(normal_radius);
   std::vector<Vector3f> normals;
   if (type != "sbp") normals = StageNormals(ctx, c, normal_radius);
@@ -327,7 +336,7 @@ json Chapter8::RunJob(JobContext& ctx) const {
       // Coarse pose: a stage shared by every refinement.
       const uint64_t seed =
           DeriveSeed(static_cast<uint64_t>(o.ransac_seed), scene.name + "/" + inst.model);
-      StageSpec cs{"ch8_coarse",
+      StageSpec cs{kCoarseStage.name,
                    {{"method", Value(method)},
                     {"ratio", Value(o.match_ratio)},
                     {"mutual", Value(o.match_mutual)},
@@ -337,7 +346,7 @@ json Chapter8::RunJob(JobContext& ctx) const {
                     {"seed", Value(static_cast<int64_t>(seed & 0x7fffffffffffULL))}},
                    {model.hash, view.hash, Hash(mkp.data(), mkp.size() * 4),
                     Hash(vkp.data(), vkp.size() * 4), StrCat(type, R)},
-                   "1"};
+                   kCoarseStage.version};
       const Artifact ca = ctx.Stage(cs, [&] {
         Writer w;
         Timer t;
