@@ -51,6 +51,11 @@ const std::vector<std::string>& ObjectNames() {
   static const std::vector<std::string> n = {"water bottle", "coffee mug", "book", "laptop"};
   return n;
 }
+// The lifelong-list label of an object name; -1 for an object the robot does not know.
+int ObjectLabel(const std::string& name) {
+  const auto it = std::find(ObjectNames().begin(), ObjectNames().end(), name);
+  return it == ObjectNames().end() ? -1 : static_cast<int>(it - ObjectNames().begin());
+}
 const std::vector<ObjectInstance>& Objects() {
   static const std::vector<ObjectInstance> o = {
       {"coffee mug", {9.2f, 0.8f, 0.95f}, true},   {"water bottle", {5.8f, 2.0f, 0.8f}, true},
@@ -159,9 +164,7 @@ WelcomingResult RunWelcomingVisitors(const WelcomingOptions& o) {
     Rng tour(DeriveSeed(o.seed, "welcoming-tour"));
     double t = 0;
     for (const ObjectInstance& obj : Objects()) {
-      const int label =
-          static_cast<int>(std::find(ObjectNames().begin(), ObjectNames().end(), obj.object) -
-                           ObjectNames().begin());
+      const int label = ObjectLabel(obj.object);
       for (int k = 0; k < lo_opts.k; ++k) {
         semantic::ObjectDetection d;
         d.label = label;
@@ -260,9 +263,9 @@ WelcomingResult RunWelcomingVisitors(const WelcomingOptions& o) {
     const std::string arg = fr.args.empty() ? "" : fr.args.front().text;
     if (fr.action == "LOCATING") {
       if (!known(a.name)) return "refuses to let them in";
-      const auto it = std::find(ObjectNames().begin(), ObjectNames().end(), arg);
-      if (it == ObjectNames().end()) return "says it does not know the " + arg;
-      const auto& entries = map.List(static_cast<int>(it - ObjectNames().begin())).entries();
+      const int label = ObjectLabel(arg);
+      if (label < 0) return "says it does not know the " + arg;
+      const auto& entries = map.List(label).entries();
       std::vector<size_t> live;
       for (size_t i = 0; i < entries.size(); ++i)
         if (entries[i].probability > 0) live.push_back(i);

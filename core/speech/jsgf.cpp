@@ -27,6 +27,14 @@ bool PlainWord(const std::string& w) {
   return true;
 }
 
+// The rule names a template refers to ("bring <Theme> <Goal>" -> Theme, Goal).
+std::vector<std::string> SlotRules(const std::string& t) {
+  std::vector<std::string> rules;
+  for (size_t p = t.find('<'); p != std::string::npos; p = t.find('<', p + 1))
+    rules.push_back(t.substr(p + 1, t.find('>', p) - p - 1));
+  return rules;
+}
+
 std::string JoinWords(const std::vector<std::string>& w) {
   std::string s;
   for (const auto& x : w) s += (s.empty() ? "" : " ") + x;
@@ -94,13 +102,11 @@ std::string TrainJsgf(const std::vector<HuricCommand>& train,
     else
       dropped_templates.insert(t);
   }
-  // A template whose slot lost every filler cannot be spoken: drop it (repeat until stable).
+  // A template whose slot lost every filler cannot be spoken: drop it.
   for (auto it = templates.begin(); it != templates.end();) {
     bool empty_slot = false;
-    for (size_t p = it->find('<'); p != std::string::npos; p = it->find('<', p + 1)) {
-      const std::string rule = it->substr(p + 1, it->find('>', p) - p - 1);
+    for (const auto& rule : SlotRules(*it))
       if (!fillers.count(rule) || fillers.at(rule).empty()) empty_slot = true;
-    }
     if (empty_slot) {
       dropped_templates.insert(*it);
       it = templates.erase(it);
@@ -108,14 +114,12 @@ std::string TrainJsgf(const std::vector<HuricCommand>& train,
       ++it;
     }
   }
-  for (const auto& t : templates) dropped_templates.erase(t);
   if (templates.empty())
     throw Error(StrCat("jsgf: none of the ", st.commands,
                        " training commands gives a template whose words the dictionary holds"));
   std::set<std::string> used;
   for (const auto& t : templates)
-    for (size_t p = t.find('<'); p != std::string::npos; p = t.find('<', p + 1))
-      used.insert(t.substr(p + 1, t.find('>', p) - p - 1));
+    for (const auto& rule : SlotRules(t)) used.insert(rule);
   std::string g = StrCat("#JSGF V1.0;\n\ngrammar ", name, ";\n\npublic <command> =\n");
   bool first = true;
   for (const auto& t : templates) {
