@@ -88,6 +88,8 @@ reproduce-chapter6: data-chapter6
 # The data sanity check, then Chapter 5's SHOT/FPFH/SI matching on the scan pairs the harness
 # chooses, through the harness and through tests/reference/pcl_scan_pairs.cpp (an independent PCL
 # program of the same protocol), side by side; exits 1 when an AUC differs by more than 30%.
+# Then the Random Views protocol on the same scans: three held-out scans, each against a model
+# merged from the other 14 (hribench data stanford-model; configs/chapter5-stanford-model.yaml).
 STANFORD_DIR = $(or $(STANFORD),data/stanford-scans/dragon_side)
 compare-real-scans: build
 	@set -o pipefail; out=results/runs/compare-real-scans; rm -rf $$out; mkdir -p $$out; \
@@ -99,7 +101,11 @@ compare-real-scans: build
 	  --out $$out/harness && \
 	$(BUILD)/pcl_scan_pairs_reference --conf $(STANFORD_DIR)/dragonSideRight.conf --pairs "$$pairs" \
 	  --scales 10,15 --mr mean --quiet --json $$out/reference.json \
-	  --compare $$out/harness/tables/table_5_matching_auc.csv | tee $$out/comparison.txt
+	  --compare $$out/harness/tables/table_5_matching_auc.csv | tee $$out/comparison.txt; \
+	rc=$$?; \
+	$(HRIBENCH) data stanford-model $(STANFORD_DIR)/dragonSideRight.conf data/stanford-dragon-model && \
+	$(HRIBENCH) run configs/chapter5-stanford-model.yaml --jobs $(JOBS) --quiet --out $$out/model && \
+	cat $$out/model/tables/table_5_matching_auc.md && exit $$rc
 
 
 # Chapter 8 runs on the Chapter 5 benchmark data (and, with STANFORD=/path/to/dragon_side, on the

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <set>
 
 #include "core/util/error.h"
@@ -18,17 +20,41 @@ Ch5Jobs CollectJobs(const std::vector<JobOutcome>& jobs) {
   auto& desc = out.desc;
   auto& datasets = out.datasets;
   size_t& failed = out.failed;
+  // Dataset names used by more than one root get the root's folder in their label.
+  auto root_of = [](const JobOutcome& j) {
+    const auto it = j.params.find("dataset.root");
+    return it == j.params.end() || !it->second.is_string() ? std::string() : it->second.as_string();
+  };
+  std::map<std::string, std::set<std::string>> roots;  // name -> roots
+  for (const auto& j : jobs)
+    if (j.ok && j.result.contains("dataset"))
+      roots[j.result["dataset"].get<std::string>()].insert(root_of(j));
+  std::vector<const json*> records(jobs.size(), nullptr);
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const JobOutcome& j = jobs[i];
+    if (!j.ok) continue;
+    records[i] = &j.result;
+    if (!j.result.contains("dataset")) continue;
+    const std::string name = j.result["dataset"].get<std::string>();
+    if (roots[name].size() < 2) continue;
+    std::string root = root_of(j);
+    while (root.size() > 1 && root.back() == '/') root.pop_back();
+    out.relabelled.push_back(j.result);
+    out.relabelled.back()["dataset"] =
+        StrCat(name, " [", std::filesystem::path(root).filename().string(), "]");
+    records[i] = &out.relabelled.back();
+  }
   std::set<std::string> seen;  // (dataset, actual noise, scale, method): first job wins
-  for (const auto& j : jobs) {
-    if (!j.ok) {
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (!jobs[i].ok) {
       ++failed;
       continue;
     }
-    const std::string key =
-        StrCat(j.result["dataset"].get<std::string>(), "|", J(j.result, "noise_mr"), "|",
-               J(j.result, "scale"), "|", j.result["method"].get<std::string>());
+    const json& r = *records[i];
+    const std::string key = StrCat(r["dataset"].get<std::string>(), "|", J(r, "noise_mr"), "|",
+                                   J(r, "scale"), "|", r["method"].get<std::string>());
     if (!seen.insert(key).second) continue;
-    (j.result.value("kind", "") == "detector" ? det : desc).push_back(&j.result);
+    (r.value("kind", "") == "detector" ? det : desc).push_back(&r);
   }
   for (const auto* r : det)
     if (std::find(datasets.begin(), datasets.end(), (*r)["dataset"]) == datasets.end())
@@ -39,9 +65,10 @@ Ch5Jobs CollectJobs(const std::vector<JobOutcome>& jobs) {
 
   // Where each dataset came from (our generator or real scans), from the first job's parameters
   // and the dataset's files; a job whose parameters no longer bind (an older run) is unknown.
-  for (const auto& j : jobs) {
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const JobOutcome& j = jobs[i];
     if (!j.ok || !j.result.contains("dataset")) continue;
-    const std::string d = j.result["dataset"].get<std::string>();
+    const std::string d = (*records[i])["dataset"].get<std::string>();
     if (out.origin.count(d)) continue;
     try {
       out.origin[d] = DataOriginOf(Chapter5FromParams(j.params));

@@ -4,6 +4,7 @@
 // of the chapter uses (labels, slugs, figure numbers).
 #pragma once
 
+#include <deque>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -17,14 +18,19 @@ namespace hribench::exp::ch5 {
 
 struct Ch5Jobs {
   std::vector<const nlohmann::json*> det, desc;  // the jobs' JSON records
-  std::vector<std::string> datasets;             // labels, detector jobs' first
-  std::map<std::string, DataOrigin> origin;      // by dataset label
+  // Copies of the records whose dataset label was made unique (below); det/desc point into it.
+  std::deque<nlohmann::json> relabelled;
+  std::vector<std::string> datasets;         // labels, detector jobs' first
+  std::map<std::string, DataOrigin> origin;  // by dataset label
   size_t failed = 0;
   // The origin of every dataset of `rs`, for DataScope (first-seen order).
   std::vector<std::pair<std::string, DataOrigin>> Origins(
       const std::vector<const nlohmann::json*>& rs) const;
 };
-// The records of `jobs` (which must outlive the result).
+// The records of `jobs` (which must outlive the result). Two dataset roots whose datasets share
+// a name (e.g. a sweep over folders of one layout config) would be one label, and the first job
+// of each (label, noise, scale, method) would hide the others': their labels become
+// "NAME [folder]" (the root's last path component) instead.
 Ch5Jobs CollectJobs(const std::vector<JobOutcome>& jobs);
 
 // Data sanity per dataset (flagged, instances) and the warnings the report shows after the claims.
