@@ -109,6 +109,16 @@ AggregateOutput Chapter5::Aggregate(const std::vector<JobOutcome>& outcomes) con
   AddChapter5Claims(jobs, sanity, sizes, &out);
   if (jobs.failed) out.findings.push_back(StrCat(jobs.failed, " job(s) failed; see the run log."));
   out.warnings = sanity.warnings;
+  bool synthetic = false;
+  for (const auto& o : jobs.origin) synthetic |= o.second.kind == DataOrigin::Kind::kSynthetic;
+  if (synthetic)
+    out.warnings.push_back(
+        "SYNTHETIC data: how hribench's generated Random Views compare with real range scans in "
+        "the same protocol (a view against a full model), as measured on 2026-12-15 by `make "
+        "compare-real-scans` (docs/datasets.md; not recomputed by this run): SHOT and FPFH AUCs "
+        "within 2x of the real Stanford dragon scans' at 10 and 15 mr; Spin Images 2-5.5x higher "
+        "on the synthetic views than on the real scans; SBP near chance on the real scans (AUC at "
+        "most 0.015). Verdicts on synthetic data are about the generator.");
   return out;
 }
 
