@@ -129,9 +129,23 @@ std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3
   return clusters;
 }
 
+const char* ClusterFateName(ClusterFate f) {
+  switch (f) {
+    case ClusterFate::kDetection:
+      return "detection";
+    case ClusterFate::kRobot:
+      return "robot";
+    case ClusterFate::kTooSmall:
+      return "too_small";
+    case ClusterFate::kTooLarge:
+      return "too_large";
+  }
+  return "?";
+}
+
 DetectionResult DetectPeople(const std::vector<Eigen::Vector3f>& points,
                              const BackgroundModel& background, const DetectorOptions& o,
-                             const Eigen::Vector2d* robot_xy) {
+                             const Eigen::Vector2d* robot_xy, DetectionTrace* trace) {
   HRIBENCH_CHECK_MSG(o.Check().empty(), o.Check());
   DetectionResult r;
   Timer t;
@@ -143,6 +157,7 @@ DetectionResult DetectPeople(const std::vector<Eigen::Vector3f>& points,
   t.Restart();
   // Outliers: neighbours counted on a grid of cell outlier_radius.
   std::vector<Eigen::Vector3f> kept;
+  std::vector<int> kept_from;  // foreground index of each kept return (trace only)
   if (o.outlier_min_neighbors > 0) {
     const double rad = o.outlier_radius, rad2 = rad * rad;
     std::unordered_map<int64_t, std::vector<int>> grid;
@@ -159,19 +174,38 @@ DetectionResult DetectPeople(const std::vector<Eigen::Vector3f>& points,
             for (int j : it->second)
               if (j != i && (fg[i] - fg[j]).squaredNorm() <= rad2) ++count;
           }
-      if (count >= o.outlier_min_neighbors) kept.push_back(fg[i]);
+      if (count >= o.outlier_min_neighbors) {
+        kept.push_back(fg[i]);
+        if (trace) kept_from.push_back(i);
+      }
     }
   } else {
     kept = fg;
+    if (trace)
+      for (int i = 0; i < static_cast<int>(fg.size()); ++i) kept_from.push_back(i);
   }
   r.kept_points = kept.size();
   r.outlier_ms = t.Millis();
   t.Restart();
   const auto clusters =
       EuclideanClusters(kept, o.cluster_tolerance, o.clustering == ClusteringMode::k3D);
-  for (const auto& c : clusters) {
+  if (trace) {
+    trace->foreground = fg;
+    trace->cluster_of.assign(fg.size(), -1);
+    for (size_t k = 0; k < clusters.size(); ++k)
+      for (int i : clusters[k]) trace->cluster_of[kept_from[i]] = static_cast<int>(k);
+    trace->clusters.assign(clusters.size(), ClusterFate::kDetection);
+    trace->detection_of.assign(clusters.size(), -1);
+  }
+  for (size_t k = 0; k < clusters.size(); ++k) {
+    const auto& c = clusters[k];
     const int n = static_cast<int>(c.size());
-    if (n < o.min_cluster_points || n > o.max_cluster_points) continue;
+    if (n < o.min_cluster_points || n > o.max_cluster_points) {
+      if (trace)
+        trace->clusters[k] =
+            n < o.min_cluster_points ? ClusterFate::kTooSmall : ClusterFate::kTooLarge;
+      continue;
+    }
     Detection d;
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     d.min_z = d.max_z = kept[c[0]].z();
@@ -184,8 +218,10 @@ DetectionResult DetectPeople(const std::vector<Eigen::Vector3f>& points,
     d.num_points = n;
     if (robot_xy && (d.position - *robot_xy).norm() < o.robot_radius) {
       ++r.robot_clusters;
+      if (trace) trace->clusters[k] = ClusterFate::kRobot;
       continue;
     }
+    if (trace) trace->detection_of[k] = static_cast<int>(r.detections.size());
     r.detections.push_back(d);
   }
   r.clustering_ms = t.Millis();

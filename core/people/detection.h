@@ -78,14 +78,28 @@ struct DetectionResult {
   double background_ms = 0, outlier_ms = 0, clustering_ms = 0;
 };
 
+// What the pipeline did to each return of one scan, for figures like the thesis's Fig. 7.2
+// (DetectPeople fills it only when asked; the detections and timings do not depend on it).
+enum class ClusterFate { kDetection, kRobot, kTooSmall, kTooLarge };
+const char* ClusterFateName(ClusterFate f);  // "detection", "robot", "too_small", "too_large"
+struct DetectionTrace {
+  std::vector<Eigen::Vector3f> foreground;  // the returns left after background removal (world)
+  // Per foreground return: -1 = dropped as an outlier, else its cluster's index in `clusters`.
+  std::vector<int> cluster_of;
+  std::vector<ClusterFate> clusters;  // per cluster (EuclideanClusters order)
+  // Per cluster: its index in DetectionResult::detections (-1 unless kDetection).
+  std::vector<int> detection_of;
+};
+
 // Euclidean clustering of points (2D: x, y only; 3D: x, y, z) with a grid of cell `tolerance`;
 // returns the clusters' point indices, each sorted, clusters ordered by their smallest index.
 std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3f>& points,
                                                 double tolerance, bool use_z);
 
-// The whole pipeline on one scan. `robot_xy` (nullptr if no robot) is the robot's pose.
+// The whole pipeline on one scan. `robot_xy` (nullptr if no robot) is the robot's pose. `trace`
+// (optional) receives what became of every return.
 DetectionResult DetectPeople(const std::vector<Eigen::Vector3f>& points_world,
                              const BackgroundModel& background, const DetectorOptions& options,
-                             const Eigen::Vector2d* robot_xy);
+                             const Eigen::Vector2d* robot_xy, DetectionTrace* trace = nullptr);
 
 }  // namespace hribench::people

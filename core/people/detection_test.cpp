@@ -60,3 +60,48 @@ TEST_CASE("background removal, outliers, robot exclusion", "[people]") {
   CHECK(ParseClusteringMode("3d") == ClusteringMode::k3D);
   CHECK_THROWS_WITH(ParseClusteringMode("2d"), Catch::Contains("ground2d, 3d"));
 }
+
+TEST_CASE("the trace accounts for every foreground return without changing the result",
+          "[people]") {
+  BackgroundModel bg;
+  bg.AddFrame(Room());
+  bg.Build();
+  std::vector<Eigen::Vector3f> frame = Room();
+  AddPerson(&frame, 1.f, 0.5f);
+  AddPerson(&frame, -2.f, -1.f);       // the robot
+  frame.emplace_back(0.f, 2.f, 1.5f);  // an isolated return
+  DetectorOptions o;
+  o.min_cluster_points = 30;
+  const Eigen::Vector2d robot(-2.0, -1.0);
+  DetectionTrace trace;
+  const DetectionResult plain = DetectPeople(frame, bg, o, &robot);
+  const DetectionResult r = DetectPeople(frame, bg, o, &robot, &trace);
+  REQUIRE(r.detections.size() == plain.detections.size());
+  CHECK(r.detections[0].position == plain.detections[0].position);
+  REQUIRE(trace.foreground.size() == r.foreground_points);
+  REQUIRE(trace.cluster_of.size() == trace.foreground.size());
+  // The isolated return is the only outlier; the two people are two clusters.
+  int outliers = 0;
+  for (size_t i = 0; i < trace.cluster_of.size(); ++i)
+    if (trace.cluster_of[i] < 0) {
+      ++outliers;
+      CHECK(trace.foreground[i].y() == Approx(2.f));
+    }
+  CHECK(outliers == 1);
+  REQUIRE(trace.clusters.size() == 2);
+  int detections = 0, robots = 0;
+  for (size_t k = 0; k < trace.clusters.size(); ++k) {
+    detections += trace.clusters[k] == ClusterFate::kDetection;
+    robots += trace.clusters[k] == ClusterFate::kRobot;
+    CHECK((trace.detection_of[k] >= 0) == (trace.clusters[k] == ClusterFate::kDetection));
+  }
+  CHECK(detections == 1);
+  CHECK(robots == 1);
+  // 3D: the rings (21 returns each) fall below min_cluster_points.
+  o.clustering = ClusteringMode::k3D;
+  const DetectionResult r3 = DetectPeople(frame, bg, o, &robot, &trace);
+  CHECK(r3.detections.empty());
+  CHECK(trace.clusters.size() == 8);
+  for (const auto f : trace.clusters) CHECK(f == ClusterFate::kTooSmall);
+  CHECK(std::string(ClusterFateName(ClusterFate::kTooSmall)) == "too_small");
+}
