@@ -80,6 +80,28 @@ TEST_CASE("chapter7 end to end on simulated InLiDa-like sequences") {
   CHECK(mota > 0.6);
   CHECK(std::stod(CsvCell(acc1, "1,simple,nn,ground2d", "det_recall")) > 0.8);
   CHECK(ReadFile(tmp.path + "/run1/report.md").find("SIMULATED") != std::string::npos);
+  // The IDF1 comparison: sequence 4 (3.73 people per frame) is a group sequence, 1 (1.2) is not;
+  // its values are the accuracy table's.
+  const std::string groups = ReadFile(tmp.path + "/run1/tables/table_7_idf1_group_sequences.csv");
+  CHECK(groups == ReadFile(tmp.path + "/run2/tables/table_7_idf1_group_sequences.csv"));
+  CHECK(CsvCell(groups, "4,groups,ground2d", "idf1_nn") ==
+        CsvCell(acc1, "4,groups,nn,ground2d", "idf1"));
+  CHECK(CsvCell(groups, "4,groups,ground2d", "idf1_kalman") ==
+        CsvCell(acc1, "4,groups,kalman,ground2d", "idf1"));
+  CHECK(CsvCell(groups, "1,", "idf1_nn").empty());
+  CHECK(ReadFile(tmp.path + "/run1/report.md").find("table_7_idf1_group_sequences") !=
+        std::string::npos);
+  // Timing: the Kalman rows carry their tracking time over the nearest-neighbour tracker's.
+  const std::string timing = ReadFile(tmp.path + "/run1/tables/table_7_timing.csv");
+  CHECK(!CsvCell(timing, "4,kalman,ground2d", "tracking_vs_nn").empty());
+  CHECK(CsvCell(timing, "4,nn,ground2d", "tracking_vs_nn").empty());
+  CHECK(!CsvCell(timing, "mean,kalman,3d", "period_share").empty());
+  // The Fig. 7.2-like figure of the group sequence, through the harness's plotting.
+  for (const char* ext : {".png", ".svg", ".gp", ".dat"})
+    CHECK(fs::exists(tmp.path + "/run1/plots/figure_7_2_pipeline_sequence_4" + ext));
+  const std::string dat = ReadFile(tmp.path + "/run1/plots/figure_7_2_pipeline_sequence_4.dat");
+  CHECK(dat.find("ground-truth person") != std::string::npos);
+  CHECK(dat.find("detection (cluster centroid)") != std::string::npos);
 
   // A truncated frame: named in the log, counted, the other frames evaluated.
   const std::string bad = data + "/sequence_1/frames/000010.pcd";
