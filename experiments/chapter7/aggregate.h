@@ -26,6 +26,9 @@ double Num(const nlohmann::json& j, const char* k);
 inline constexpr double kGroupPeoplePerFrame = 2.0;
 bool IsGroupSequence(const nlohmann::json& result);
 
+// The median (NaN when empty).
+double Median(std::vector<double> v);
+
 // A job's pipeline time per frame (ms): background + outliers + clustering + tracking.
 double PipelineMs(const nlohmann::json& timing_ms);
 

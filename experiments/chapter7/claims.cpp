@@ -1,6 +1,7 @@
 // Chapter 7's claims and findings (aggregate.h).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -156,27 +157,35 @@ void GroupTrackingClaim(const Grid& grid, AggregateOutput* out) {
 }
 
 // Timing targets (measured, so like the timing table not byte-identical): the whole pipeline
-// within 10 ms per frame (>= 10x real time at 10 Hz), and Kalman vs nearest-neighbour cost.
+// within 10 ms per frame (>= 10x real time at 10 Hz), and Kalman vs nearest-neighbour cost (the
+// median over sequences and clusterings of the per-sequence ratio: robust to preemption).
 void TimingFinding(const Grid& grid, AggregateOutput* out) {
-  double worst = 0, nn_ms = 0, kf_ms = 0;
-  int nn_n = 0, kf_n = 0;
-  for (const auto& [key, v] : grid)
+  double worst = 0, best = std::numeric_limits<double>::infinity();
+  std::vector<double> ratios, nn_us, kf_us;
+  for (const auto& [key, v] : grid) {
     for (const auto& [tr, r] : v) {
-      const json& tm = r.at("timing_ms");
-      worst = std::max(worst, PipelineMs(tm));
-      (tr == "nn" ? nn_ms : kf_ms) += Num(tm, "tracking");
-      ++(tr == "nn" ? nn_n : kf_n);
+      const double ms = PipelineMs(r.at("timing_ms"));
+      worst = std::max(worst, ms);
+      best = std::min(best, ms);
+      (tr == "nn" ? nn_us : kf_us).push_back(Num(r.at("timing_ms"), "tracking") * 1000);
     }
+    if (v.count("nn") && v.count("kalman")) {
+      const double nn = Num(v.at("nn").at("timing_ms"), "tracking");
+      if (nn > 0) ratios.push_back(Num(v.at("kalman").at("timing_ms"), "tracking") / nn);
+    }
+  }
   if (grid.empty()) return;
   out->findings.push_back(StrCat(
-      "Timing (this machine, one core per job): slowest job's pipeline ", FormatReal(worst, 2),
-      " ms per frame = ", FormatReal(worst > 0 ? 100.0 / worst : 0.0, 1),
+      "Timing (this machine, one core per job; wall time, so a loaded machine inflates it): "
+      "pipeline ",
+      FormatReal(best, 2), " to ", FormatReal(worst, 2), " ms per frame, the slowest job ",
+      FormatReal(worst > 0 ? 100.0 / worst : 0.0, 1),
       "x real time at 10 Hz (target <= 10 ms, >= 10x)",
-      nn_n && kf_n && nn_ms > 0
-          ? StrCat("; Kalman tracking costs ", FormatReal((kf_ms / kf_n) / (nn_ms / nn_n), 1),
-                   "x the nearest-neighbour tracker's (", FormatReal(kf_ms / kf_n * 1000, 1),
-                   " vs ", FormatReal(nn_ms / nn_n * 1000, 1), " us per frame)")
-          : std::string(),
+      ratios.empty() ? std::string()
+                     : StrCat("; Kalman tracking costs ", FormatReal(Median(ratios), 1),
+                              "x the nearest-neighbour tracker's (median over ", ratios.size(),
+                              " sequence x clustering pairs; median ", FormatReal(Median(kf_us), 2),
+                              " vs ", FormatReal(Median(nn_us), 2), " us per frame)"),
       "."));
 }
 

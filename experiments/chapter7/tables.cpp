@@ -1,4 +1,5 @@
 // Chapter 7's tables (aggregate.h).
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -108,6 +109,13 @@ bool IsGroupSequence(const json& r) {
   return Num(r, "avg_people_per_frame") >= kGroupPeoplePerFrame;
 }
 
+double Median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
 double PipelineMs(const json& tm) {
   return Num(tm, "background") + Num(tm, "outliers") + Num(tm, "clustering") + Num(tm, "tracking");
 }
@@ -124,7 +132,8 @@ Table TimingTable(const std::vector<JobOutcome>& jobs, const Grid& grid) {
       "outliers + clustering + tracking; realtime_factor = 100 ms / pipeline; period_share = "
       "pipeline / 100 ms; tracking_vs_nn = this row's tracking time / the nearest-neighbour "
       "tracker's on the same sequence and clustering (Kalman rows). mean rows: means over the "
-      "sequences (their tracking_vs_nn: mean Kalman / mean nearest-neighbour tracking time).";
+      "sequences (their tracking_vs_nn: the median of the sequences' ratios, robust to a tracking "
+      "time inflated by preemption on a loaded machine).";
   tim.columns = {{"sequence", "Seq.", 0, ""},
                  {"tracker", "Tracker", 0, ""},
                  {"clustering", "Clustering", 0, ""},
@@ -140,6 +149,7 @@ Table TimingTable(const std::vector<JobOutcome>& jobs, const Grid& grid) {
   // Per (tracker, clustering): sums over the sequences of the stage times, for the mean rows.
   std::map<std::pair<std::string, std::string>, std::vector<double>> sums;
   std::map<std::pair<std::string, std::string>, int> counts;
+  std::map<std::pair<std::string, std::string>, std::vector<double>> ratios;
   const auto ratio = [](double a, double b) { return b > 0 ? a / b : std::nan(""); };
   const auto row = [&](Cell seq, const std::string& tr, const std::string& cl,
                        const std::vector<double>& ms, double vs_nn) {
@@ -159,6 +169,7 @@ Table TimingTable(const std::vector<JobOutcome>& jobs, const Grid& grid) {
     if (o.tracker != "nn" && it != grid.end() && it->second.count("nn"))
       vs_nn = ratio(ms[4], Num(it->second.at("nn").at("timing_ms"), "tracking"));
     row(Cell(o.sequence), o.tracker, o.clustering, ms, vs_nn);
+    if (!std::isnan(vs_nn)) ratios[{o.tracker, o.clustering}].push_back(vs_nn);
     auto& sum = sums[{o.tracker, o.clustering}];
     sum.resize(ms.size(), 0.0);
     for (size_t k = 0; k < ms.size(); ++k) sum[k] += ms[k];
@@ -170,11 +181,8 @@ Table TimingTable(const std::vector<JobOutcome>& jobs, const Grid& grid) {
       if (it == sums.end()) continue;
       std::vector<double> mean = it->second;
       for (double& v : mean) v /= counts.at({tr, cl});
-      double vs_nn = std::nan("");
-      const auto nn = sums.find({"nn", cl});
-      if (tr != "nn" && nn != sums.end())
-        vs_nn = ratio(mean[4], nn->second[4] / counts.at({"nn", cl}));
-      row(Cell("mean"), tr, cl, mean, vs_nn);
+      const auto r = ratios.find({tr, cl});
+      row(Cell("mean"), tr, cl, mean, r == ratios.end() ? std::nan("") : Median(r->second));
     }
   return tim;
 }
