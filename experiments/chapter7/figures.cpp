@@ -16,11 +16,11 @@ namespace {
 using json = nlohmann::json;
 
 // Distinct colours for the clusters of a frame: names of the harness palette (plot_style.h)
-// whose colours differ (Chapter 4's class colours, then Chapter 5's descriptors).
+// whose colours differ (Chapter 4's class colours, then Chapter 5's descriptors and datasets).
 const char* ClusterColorKey(int k) {
   static const char* kKeys[] = {"water_bottle", "coffee_mug",     "laptop", "couch",
                                 "chair",        "espresso_maker", "table",  "sbp",
-                                "shot",         "fpfh",           "si",     "iss"};
+                                "kinect",       "fpfh",           "si",     "iss"};
   return kKeys[k % (sizeof(kKeys) / sizeof(kKeys[0]))];
 }
 
