@@ -23,6 +23,9 @@ namespace hribench::exp::ch7 {
 namespace {
 const StageVersion kDetectionsStage{"ch7_detections", "1"};
 const StageVersion kFigureFramesStage{"ch7_figure_frames", "1"};
+// The jobs' own code (JobVersion). 2: results carry multi_person_frames and the Fig. 7.2 frames
+// (session 7); records of version 1 lack them, and the group-IDF1 table and Fig. 7.2 need them.
+const JobVersion kChapter7Jobs{"chapter7", "2"};
 }  // namespace
 namespace {
 

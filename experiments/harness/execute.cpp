@@ -296,6 +296,16 @@ bool ReadJobResult(const std::string& path, const std::string& hash, nlohmann::j
             return false;
           }
         }
+      // The experiment's job code moved on since the record was computed (JobVersion).
+      const std::string used = r.value("job_version", std::string("1"));
+      const std::string& now = DeclaredJobVersion(r.value("experiment", std::string()));
+      if (used != now) {
+        if (why)
+          *why = StrCat("the ", r.value("experiment", std::string()),
+                        " experiment's job code is at version ", now,
+                        ", the record was computed by version ", used);
+        return false;
+      }
       // A stage whose declared code version moved on since the job used it (StageVersion).
       if (r.contains("stages"))
         for (const auto& [name, v] : r.at("stages").items()) {
@@ -421,6 +431,7 @@ JobRunInfo ExecuteJob(const Experiment& experiment, const Job& job, const std::s
     if (!files.empty())
       rec["inputs"] = {{"sha256", hashes.SaveManifest(files)}, {"count", files.size()}};
     if (const auto used = ctx.StageVersionsUsed(); !used.empty()) rec["stages"] = used;
+    rec["job_version"] = DeclaredJobVersion(experiment.name());
     rec["checksum"] = RecordChecksum(rec);
     WriteFileAtomic(result_path, rec.dump() + "\n", Durability::kDeferred);
     info.inputs = files.size();

@@ -64,6 +64,21 @@ struct StageVersion {
 // The declared version of stage `name`, or nullptr.
 const std::string* DeclaredStageVersion(const std::string& name);
 
+// The code version of an experiment's jobs themselves (RunJob outside its stages), declared once
+// at namespace scope beside RunJob when its result changes so that older records would be wrong
+// (a new result field the aggregation reads, a changed metric):
+//   const JobVersion kChapter7Jobs{"chapter7", "2"};
+// Every job record stores the version it was computed by ("job_version"); a cached record at
+// another version is recomputed, with the reason. Undeclared experiments are at version "1", and
+// a record without the field (an older hribench) counts as "1", so old caches stay valid until a
+// version is declared.
+struct JobVersion {
+  JobVersion(std::string experiment, std::string version);  // registers; one per experiment
+  std::string experiment, version;
+};
+// The declared job version of `experiment`, "1" when none is declared.
+const std::string& DeclaredJobVersion(const std::string& experiment);
+
 // What a stage's compute function returns: the bytes it produced (hashed and passed downstream)
 // and, apart from them, how long its parts took. Timings live beside the bytes in the cache but
 // outside the content hash, so recomputing an unchanged stage leaves the keys of the stages that

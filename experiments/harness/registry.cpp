@@ -78,6 +78,29 @@ const std::string* DeclaredStageVersion(const std::string& name) {
   return it == StageVersions().end() ? nullptr : &it->second;
 }
 
+namespace {
+std::map<std::string, std::string>& JobVersions() {
+  static std::map<std::string, std::string> m;  // filled by static initialisers, read after main
+  return m;
+}
+}  // namespace
+
+JobVersion::JobVersion(std::string e, std::string v)
+    : experiment(std::move(e)), version(std::move(v)) {
+  auto [it, inserted] = JobVersions().emplace(experiment, version);
+  if (!inserted && it->second != version) {
+    std::fprintf(stderr, "hribench: experiment '%s' declared with job versions '%s' and '%s'\n",
+                 experiment.c_str(), it->second.c_str(), version.c_str());
+    std::abort();
+  }
+}
+
+const std::string& DeclaredJobVersion(const std::string& experiment) {
+  static const std::string kDefault = "1";
+  auto it = JobVersions().find(experiment);
+  return it == JobVersions().end() ? kDefault : it->second;
+}
+
 std::string StageSpec::Key() const {
   Sha256 h;
   h.Update("stage\n").Update(name).Update("\n").Update(CanonicalSerialise(params));

@@ -183,6 +183,26 @@ TEST_CASE("A cached job is reused only while the stages it used keep their code 
   CHECK(ReadFile(d.path + "/r1/tables/toy_results.csv") ==
         ReadFile(d.path + "/r2/tables/toy_results.csv"));
   CHECK(nlohmann::json::parse(ReadFile(records[0])).at("stages").at("toy_square") == "1");
+
+  // The job code's own version (JobVersion; the toy declares none, so "1"): a record computed by
+  // another version is recomputed with the reason; one without the field (older hribench) is
+  // reused.
+  nlohmann::json r0 = nlohmann::json::parse(ReadFile(records[0]));
+  CHECK(r0.at("job_version") == "1");
+  r0["job_version"] = "0";
+  WriteFileAtomic(records[0], seal(r0));
+  nlohmann::json r1 = nlohmann::json::parse(ReadFile(records[1]));
+  r1.erase("job_version");
+  WriteFileAtomic(records[1], seal(r1));
+  testing::RunResult c =
+      RunHribench("run " + cfg + " --cache " + cache + " --out " + d.path + "/r3");
+  REQUIRE(c.code == 0);
+  CHECK_THAT(c.out, Catch::Contains("2 jobs (1 cached, 1 to run)"));
+  CHECK_THAT(c.out, Catch::Contains(
+                        "the toy experiment's job code is at version 1, the record was computed "
+                        "by version 0"));
+  CHECK(ReadFile(d.path + "/r1/tables/toy_results.csv") ==
+        ReadFile(d.path + "/r3/tables/toy_results.csv"));
 }
 
 TEST_CASE("hribench run: --dry-run lists jobs; config errors exit 2 with FILE:LINE:COL") {
