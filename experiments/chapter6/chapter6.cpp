@@ -4,7 +4,8 @@
 // floor). The parser's lexicons are estimated leave-one-subset-out: on every HuRIC subset of
 // params.train_subsets except the one standing in for the tested corpus. Aggregation builds
 // Tables 6.1-6.3 beside the thesis's (tables.h), a detailed NLU table (P/R/F, exact-span and
-// head-only AgC), the parser's time per utterance (a timing table) and the claims (claims.h).
+// head-only AgC), the parser's time per utterance (a timing table), the claims (claims.h) and,
+// with ASR jobs, figures of WER vs SNR and AgC vs WER (figures.h).
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -18,6 +19,7 @@
 #include "core/util/timer.h"
 #include "experiments/chapter6/claims.h"
 #include "experiments/chapter6/decode.h"
+#include "experiments/chapter6/figures.h"
 #include "experiments/chapter6/options.h"
 #include "experiments/chapter6/results.h"
 #include "experiments/chapter6/tables.h"
@@ -182,6 +184,7 @@ class Chapter6Experiment : public Experiment {
     NluTables nlu = MakeNluTables(g);
     AddAsrTables(g, &out);
     AddGoldClaims(g, &out);
+    AddAsrFigures(g, &out);
     out.tables.push_back(std::move(nlu.acc_agc));
     out.tables.push_back(std::move(nlu.details));
     out.tables.push_back(std::move(nlu.time));

@@ -51,6 +51,10 @@ const std::vector<std::pair<std::string, std::string>>& Palette() {
       {"gold", "#000000"},
       {"ursus", "#0072b2"},
       {"floor", "#999999"},
+      {"bio", "#e69f00"},
+      {"ps_generic", "#d55e00"},
+      {"ps_domain", "#009e73"},
+      {"ps_jsgf", "#cc79a7"},
       // Chapter 5 datasets (figures with one series per dataset).
       {"retrieval", "#882255"},
       {"random views", "#117733"},
