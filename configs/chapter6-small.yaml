@@ -1,5 +1,5 @@
 # Chapter 6, CI profile: the first 25 used commands of each corpus (same training sets as the
-# default profile), both NLU systems. Runs in a few seconds.
+# default profile), the three NLU systems. Runs in a few seconds.
 defaults: [chapter6]
 description: "Speech understanding (small profile: 25 commands per corpus)"
 dataset:

@@ -1,16 +1,18 @@
 // "chapter6": speech understanding for robot commands (thesis Chapter 6, RoCKIn@Home FBM3).
 // One job = one corpus (RC, GG, S4R; Table 6.1) x one transcription source (gold, or pocketsphinx
-// on synthetic speech: decode.h) x one NLU system (our URSUS-style rule parser, or the verb-lexicon
-// floor). The parser's lexicons are estimated leave-one-subset-out: on every HuRIC subset of
-// params.train_subsets except the one standing in for the tested corpus. Aggregation builds
-// Tables 6.1-6.3 beside the thesis's (tables.h), a detailed NLU table (P/R/F, exact-span and
-// head-only AgC), the parser's time per utterance (a timing table), the claims (claims.h) and,
-// with ASR jobs, figures of WER vs SNR and AgC vs WER (figures.h).
+// on synthetic speech: decode.h) x one NLU system (our URSUS-style rule parser, the verb-lexicon
+// floor, or our averaged-perceptron BIO tagger, a learned baseline that is not LU4R). The parser's
+// lexicons are estimated leave-one-subset-out: on every HuRIC subset of params.train_subsets except
+// the one standing in for the tested corpus. Aggregation builds Tables 6.1-6.3 beside the thesis's
+// (tables.h), a detailed NLU table (P/R/F, exact-span and head-only AgC), the parser's time per
+// utterance (a timing table), the claims (claims.h) and, with ASR jobs, figures of WER vs SNR and
+// AgC vs WER (figures.h).
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/speech/bio_tagger.h"
 #include "core/speech/huric.h"
 #include "core/speech/nlu_score.h"
 #include "core/speech/parser.h"
@@ -73,13 +75,17 @@ class Chapter6Experiment : public Experiment {
     if (const std::string err = uo.Check(); !err.empty()) throw ConfigError("params.ursus." + err);
     UrsusParser ursus(uo);
     VerbFloor floor;
+    BioTagger bio;  // default options: fixed epochs and seed (BioTaggerOptions)
     Timer train_timer;
     if (nlu == "ursus")
       ursus.Train(train);
+    else if (nlu == "bio")
+      bio.Train(train);
     else
       floor.Train(train);
     const double train_ms = train_timer.Millis();
     auto parse = [&](const std::vector<std::string>& words) {
+      if (nlu == "bio") return bio.Parse(words);
       return nlu == "ursus" ? ursus.Parse(words) : floor.Parse(words);
     };
 

@@ -21,6 +21,10 @@ void AddGoldFindings(const Ch6Jobs& g, AggregateOutput* out) {
                               FormatReal(j.at("agc_exact").get<double>(), 1), "% (head-only ",
                               FormatReal(j.at("agc_head").get<double>(), 1), "%)");
     if (f) line += StrCat("; verb floor AcC ", FormatReal(f->at("acc_f").get<double>(), 1), "%");
+    if (const nlohmann::json* b = g.Find({"Gold", "bio"}, c))
+      line += StrCat("; our averaged-perceptron BIO tagger (not LU4R) AcC ",
+                     FormatReal(b->at("acc_f").get<double>(), 1), "%, AgC ",
+                     FormatReal(b->at("agc_exact").get<double>(), 1), "%");
     out->findings.push_back(line + ".");
   }
 }

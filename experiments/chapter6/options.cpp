@@ -5,7 +5,7 @@ namespace {
 
 using namespace hribench::speech;
 
-const std::vector<std::string> kNlu = {"ursus", "floor"};
+const std::vector<std::string> kNlu = {"ursus", "floor", "bio"};
 const std::vector<std::string> kAsr = {"gold", "ps_generic", "ps_domain", "ps_jsgf"};
 
 }  // namespace
@@ -32,8 +32,10 @@ void BindChapter6Options(ParamBinder& b, Chapter6Options* o) {
            "ps_generic / ps_domain / ps_jsgf = pocketsphinx with its generic en-us LM / a trigram "
            "LM / a JSGF grammar learned from the training subsets' commands (stand-ins for the "
            "thesis's Google, IBM, Bing)");
-  b.Choice("params.nlu", &o->nlu, kNlu,
-           "ursus: our URSUS-style rule parser (6.2.2); floor: every lexicon verb -> its frame");
+  b.Choice(
+      "params.nlu", &o->nlu, kNlu,
+      "ursus: our URSUS-style rule parser (6.2.2); floor: every lexicon verb -> its frame; bio: "
+      "ours (averaged-perceptron BIO tagger), not LU4R");
   b.Real("params.ursus.attach_threshold", &o->ursus.attach_threshold, 0.0, 1.0,
          "P(attach) above which a chunk extends the previous argument");
   b.Real("params.ursus.smoothing", &o->ursus.smoothing, 1e-6, 100.0,

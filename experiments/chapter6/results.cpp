@@ -10,6 +10,7 @@ const std::vector<std::string>& Corpora() {
 }
 
 std::string NluLabel(const std::string& nlu) {
+  if (nlu == "bio") return "ours (averaged-perceptron BIO tagger), not LU4R";
   return nlu == "ursus" ? "URSUS-style rules (ours)" : "verb-lexicon floor (ours)";
 }
 
