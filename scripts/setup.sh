@@ -13,7 +13,7 @@ PACKAGES=(
   libcgal-demo
   nlohmann-json3-dev zlib1g-dev libpng-dev libjpeg-dev
   clang libclang-rt-14-dev clang-format ccache
-  sctk libpocketsphinx-dev pocketsphinx-en-us espeak-ng flite
+  sctk libpocketsphinx-dev pocketsphinx-en-us espeak-ng flite festival festvox-kallpc16k festvox-us-slt-hts
   # Only for the browser check of the reports (browser_check_test, `hribench report --check`,
   # make screenshots): headless Chromium and the font the reports and plots use.
   chromium fonts-dejavu-core

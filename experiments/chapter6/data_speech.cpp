@@ -1,7 +1,7 @@
 // `hribench data speech --config FILE [--out DIR]`: synthetic spoken commands for Chapter 6. The
 // used commands of the HuRIC subsets standing in for RC, GG and S4R are spoken by text-to-speech
-// voices (espeak-ng, flite; stand-ins for the thesis's human speakers, whose recordings are not
-// public), resampled to 16 kHz, and copied with seeded white noise at each SNR. Writes
+// voices (espeak-ng, flite, festival; stand-ins for the thesis's human speakers, whose recordings
+// are not public), resampled to 16 kHz, and copied with seeded white noise at each SNR. Writes
 // <out>/<corpus>/<voice>/<condition>/<id>.wav and <out>/manifest.tsv
 // (corpus, id, voice, condition, wav, transcript). Same config and seed: byte-identical files.
 #include <fcntl.h>
@@ -9,6 +9,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <filesystem>
 
@@ -61,7 +63,8 @@ std::vector<ParamSpec> SpeechSpecs() {
        {},
        "TTS voices as engine:voice; engines espeak-ng (any espeak-ng -v name, e.g. en-us, "
        "en-gb+f3) "
-       "and flite (kal, kal16, awb, rms, slt)"},
+       "flite (kal, kal16, awb, rms, slt) and festival (its voice_NAME, e.g. kal_diphone, "
+       "cmu_us_slt_arctic_hts)"},
       {"snr_db",
        ParamType::kRealList,
        Value(L{Value(10.0)}),
@@ -94,7 +97,7 @@ void Spawn(const std::vector<std::string>& argv) {
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0)
     throw Error(StrCat(argv[0], ": cannot run it (", std::strerror(rc),
-                       "); scripts/setup.sh installs espeak-ng and flite"));
+                       "); scripts/setup.sh installs espeak-ng, flite and festival"));
   int st = 0;
   waitpid(pid, &st, 0);
   if (!WIFEXITED(st) || WEXITSTATUS(st) != 0)
@@ -112,8 +115,20 @@ Audio Speak(const std::string& voice, const std::string& text, const std::string
     Spawn({"espeak-ng", "-v", name, "-w", tmp_wav, text});
   else if (engine == "flite")
     Spawn({"flite", "-voice", name, "-t", text, "-o", tmp_wav});
-  else
-    throw ConfigError("voices: engine '" + engine + "': expected espeak-ng or flite");
+  else if (engine == "festival") {
+    // The name goes into a Scheme expression: letters, digits and '_' only.
+    if (name.empty() || !std::all_of(name.begin(), name.end(), [](char ch) {
+          return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
+        }))
+      throw ConfigError("voices: '" + voice +
+                        "': expected a festival voice name of letters, digits and '_' "
+                        "(festival:kal_diphone, festival:cmu_us_slt_arctic_hts)");
+    const std::string tmp_txt = tmp_wav + ".txt";
+    WriteFileAtomic(tmp_txt, text + "\n");
+    Spawn({"text2wave", "-eval", "(voice_" + name + ")", "-o", tmp_wav, tmp_txt});
+    std::filesystem::remove(tmp_txt);
+  } else
+    throw ConfigError("voices: engine '" + engine + "': expected espeak-ng, flite or festival");
   return ReadWav(tmp_wav);
 }
 
@@ -183,7 +198,7 @@ int RunSpeech(const DataCommandArgs& args) {
 }
 
 HRIBENCH_REGISTER(RegisterDataCommand(
-    {"speech", "synthetic spoken HuRIC commands (espeak-ng, flite; 16 kHz; seeded noise)",
+    {"speech", "synthetic spoken HuRIC commands (espeak-ng, flite, festival; 16 kHz; seeded noise)",
      RunSpeech}));
 
 }  // namespace
