@@ -17,7 +17,7 @@ SUFFIX := $(if $(filter default,$(PROFILE)),,-$(PROFILE))
 
 .PHONY: compare-real-scans all setup build test reproduce reproduce-chapter3 reproduce-chapter5 \
         reproduce-chapter4 reproduce-chapter6 reproduce-chapter7 reproduce-chapter8 check bench \
-        golden data-chapter3 data-chapter5 data-chapter6 data-chapter7 fuzz clean format install \
+        golden data-chapter3 data-chapter5 data-chapter6 data-chapter7 data-chapter8 fuzz clean format install \
         report screenshots
 
 all: build
@@ -102,10 +102,16 @@ compare-real-scans: build
 	  --compare $$out/harness/tables/table_5_matching_auc.csv | tee $$out/comparison.txt
 
 
-# Chapter 8 runs on the Chapter 5 benchmark data (and, with STANFORD=/path/to/dragon_side, on the
-# real Stanford dragon scan pairs, which are not shipped).
-reproduce-chapter8: data-chapter5
+# Chapter 8 runs on the Chapter 5 benchmark data, on SYNTHETIC tabletop scenes (the segmented
+# view of 8.2.2.2) and, with STANFORD=/path/to/dragon_side, on the real Stanford dragon scan pairs,
+# which are not shipped.
+data-chapter8: data-chapter5
+	@if [ -f configs/datasets/tabletop$(SUFFIX).yaml ]; then \
+	  $(HRIBENCH) data tabletop --config configs/datasets/tabletop$(SUFFIX).yaml; fi
+
+reproduce-chapter8: data-chapter8
 	$(call run_chapter,chapter8)
+	$(call run_chapter,chapter8-tabletop)
 	@if [ -n "$(STANFORD)" ]; then $(HRIBENCH) run configs/chapter8-stanford.yaml \
 	  dataset.root=$(STANFORD) --jobs $(JOBS); fi
 

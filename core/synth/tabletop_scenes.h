@@ -51,7 +51,7 @@ struct TabletopScenesOptions {
   double wall_distance = 0.4;          // m
   double object_gap = 0.05;            // m between footprints (> the clustering tolerance)
   double camera_height_min = 1.15, camera_height_max = 1.35;    // m (a robot's head)
-  double camera_distance_min = 0.9, camera_distance_max = 1.2;  // m, horizontal, to the target
+  double camera_distance_min = 0.6, camera_distance_max = 0.9;  // m, horizontal, to the target
   double camera_yaw_max_deg = 25.0;     // deg, view direction around the table's front normal
   double triangulation_max_edge = 6.0;  // pixel footprints, see TriangulateRangeImage
   int min_visible_pixels = 150;         // an instance seen on fewer pixels is not listed

@@ -24,10 +24,12 @@
 #include "core/cloud/benchmark.h"
 #include "core/cloud/kdtree.h"
 #include "core/util/error.h"
+#include "core/util/rng.h"
 #include "core/util/timer.h"
 #include "experiments/chapter5/dataset_layout.h"
 #include "experiments/chapter8/options.h"
 #include "experiments/chapter8/register.h"
+#include "experiments/chapter8/segment.h"
 #include "experiments/chapter8/stages.h"
 #include "experiments/chapter8/tables.h"
 #include "experiments/harness/experiment.h"
@@ -94,6 +96,7 @@ json Chapter8::RunJob(JobContext& ctx) const {
   ctx.Log(ds.Summary());
   const ch8::JobSetup setup = ch8::MakeJobSetup(o, mr);
   const bool oracle = o.view == "oracle";
+  const bool segmented = o.view == "segmented";
 
   std::vector<CloudRef> models(ds.models.size());
   for (size_t m = 0; m < ds.models.size(); ++m) {
@@ -104,6 +107,7 @@ json Chapter8::RunJob(JobContext& ctx) const {
   }
   json rows = json::array();
   for (const auto& scene : ds.scenes) {
+    const std::string scene_hash = segmented ? ch8::CloudHash(scene.cloud.points) : "";
     for (const auto& inst : scene.instances) {
       json row = {{"scene", scene.name}, {"model", inst.model}};
       const CloudRef& model = models[inst.model_index];
@@ -112,11 +116,28 @@ json Chapter8::RunJob(JobContext& ctx) const {
       view.viewpoint = scene.viewpoint;
       if (oracle) {
         view.points = OracleView(model, inst, scene, static_cast<float>(o.view_crop_mr * mr));
+      } else if (segmented) {
+        const ch8::SegmentedView sv =
+            ch8::SegmentInstance(ctx, scene, scene_hash, model, inst, o.prior_offset_m,
+                                 DeriveSeed(static_cast<uint64_t>(o.ransac_seed),
+                                            "prior/" + scene.name + "/" + inst.model),
+                                 static_cast<float>(o.view_crop_mr * mr));
+        row["segment_s"] = sv.seconds;
+        row["prior_error_m"] = sv.prior_error;
+        row["cluster_on_object"] = sv.on_object;
+        ctx.Log(StrCat(scene.name, " / ", inst.model, ": ", sv.status, " (", sv.cluster.size(),
+                       " cluster points, ", sv.seconds, " s)"));
+        if (!sv.ok) {
+          row["status"] = sv.status;
+          rows.push_back(row);
+          continue;
+        }
+        for (int i : sv.cluster) view.points.push_back(scene.cloud.points[i]);
       } else {
         view.points = scene.cloud.points;
         view.faces = scene.faces;
       }
-      const double view_s = seg_t.Seconds();
+      const double view_s = segmented ? row["segment_s"].get<double>() : seg_t.Seconds();
       view.hash = ch8::CloudHash(view.points);
       row["view_points"] = view.points.size();
       if (view.points.size() < 10) {
@@ -135,6 +156,7 @@ json Chapter8::RunJob(JobContext& ctx) const {
   out["noise_mr"] = o.noise_mr;
   out["method"] = o.method;
   out["refine"] = o.refine;
+  if (o.view != "oracle") out["view"] = o.view;
   out["mr"] = mr;
   out["instances"] = rows;
   return out;

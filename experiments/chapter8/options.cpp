@@ -26,11 +26,17 @@ void BindChapter8Options(ParamBinder& b, Chapter8Options* o) {
            "descriptor + estimator: sbp_ransac, shot_ransac, fpfh_ransac, fpfh_prerejective");
   b.Choice("params.refine", &o->refine, kRefine,
            "refinement: none, icp (point-to-plane), ceres (robust point-to-plane)");
-  b.Choice("params.view", &o->view, {"oracle", "scene"},
+  b.Choice("params.view", &o->view, {"oracle", "scene", "segmented"},
            "oracle: scene points within view_crop_mr of the ground-truth model (the segmented "
-           "cluster of 8.2.2.2); scene: the whole scene");
+           "cluster of 8.2.2.2); scene: the whole scene; segmented: the tabletop segmentation's "
+           "cluster nearest the predicted position (scenes with +z up: data tabletop)");
   b.Real("params.view_crop_mr", &o->view_crop_mr, 0.1, 100.0,
-         "oracle view: distance to the placed model (mr)");
+         "oracle view: distance to the placed model (mr); segmented: a cluster with less than "
+         "half its points this close to the placed model is the wrong cluster");
+  b.Real("params.prior_offset_m", &o->prior_offset_m, 0.0, 100.0,
+         "segmented view: predicted position = ground-truth position + this offset (m) in a "
+         "seeded random horizontal direction (DeriveSeed(ransac.seed, prior/scene/model))");
+  b.HashOnlyWhenSet("params.prior_offset_m");
   b.Real("params.scale", &o->scale, 1.0, 100.0,
          "descriptor support radius R in mr (SBP, SHOT, FPFH; thesis 5.1.4)");
   b.Str("params.keypoints.rule", &o->keypoints_rule,

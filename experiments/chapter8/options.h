@@ -21,6 +21,7 @@ struct Chapter8Options {
   std::string refine = "none";
   std::string view = "oracle";
   double view_crop_mr = 2.0;
+  double prior_offset_m = 0.1;  // segmented view: prediction = truth + this, random direction
   double scale = 10.0;
   std::string keypoints_rule = "N40";
   int64_t keypoints_max = 800;

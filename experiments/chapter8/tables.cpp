@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -103,24 +104,59 @@ void AddRotationCdf(const json& r, const std::vector<double>& rot, size_t n,
   p.series.push_back(s);
 }
 
-// One job's rows of the three tables and its CDF series.
-void AddJob(const json& r, Table* acc, Table* fails, Table* tim,
+Table SegmentedTimingTable() {
+  Table t;
+  t.name = "table_8_3_segmented_timings";
+  t.title =
+      "Segmented views: segmentation vs descriptors + matching (median per instance), thesis "
+      "8.3 beside";
+  t.timing = true;
+  t.notes =
+      "params.view = segmented: the tabletop segmentation of 8.2.2.2 (plane RANSAC, crop, "
+      "Euclidean clusters, nearest cluster) on the whole scene, every instance of the job "
+      "(failures included). descr. + matching: keypoints + descriptors + matching of the "
+      "chosen cluster. The thesis's 0.89 s and 0.14 s were measured on its robot's Kinect "
+      "views; ours on this machine and SYNTHETIC tabletop scenes. A stage read from the cache "
+      "reports the time of its computation.";
+  t.columns = {{"dataset", "dataset", 0, ""},
+               {"method", "method", 0, ""},
+               {"refine", "refinement", 0, ""},
+               {"segmentations", "segmentations", 0, ""},
+               {"segment_s", "segmentation", 4, "s"},
+               {"thesis_segment_s", "thesis segmentation", 2, "s"},
+               {"extract_match_s", "descr. + matching", 4, "s"},
+               {"thesis_extract_match_s", "thesis descr. + matching", 2, "s"},
+               {"ratio", "segmentation / (descr. + matching)", 2, "x"}};
+  return t;
+}
+
+// The dataset's label in the tables: its name, and the view when not the oracle one.
+std::string DatasetLabel(const json& r) {
+  std::string d = r["dataset"].get<std::string>();
+  if (r.contains("view")) d += " [" + r["view"].get<std::string>() + " view]";
+  return d;
+}
+
+// One job's rows of the tables and its CDF series.
+void AddJob(const json& r, Table* acc, Table* fails, Table* tim, Table* seg,
             std::map<std::string, Plot>* plots) {
+  const std::string dataset = DatasetLabel(r);
+  std::vector<double> seg_s;
   std::vector<double> rot, tr, res, inl;
   std::map<std::string, std::vector<double>> t;
   size_t n = 0, succ = 0, accd = 0, accc = 0, nopose = 0;
   for (const json& row : r["instances"]) {
     ++n;
+    if (row.contains("segment_s")) seg_s.push_back(J(row, "segment_s"));
     if (row.contains("timing"))
       for (auto it = row["timing"].begin(); it != row["timing"].end(); ++it)
         t[it.key()].push_back(it.value().get<double>());
     if (row["status"] != "ok") {
       ++nopose;
       if (fails->rows.size() < 200)
-        fails->AddRow({r["dataset"].get<std::string>(), J(r, "noise_mr"),
-                       r["method"].get<std::string>(), r["refine"].get<std::string>(),
-                       row["scene"].get<std::string>(), row["model"].get<std::string>(),
-                       row["status"].get<std::string>()});
+        fails->AddRow({dataset, J(r, "noise_mr"), r["method"].get<std::string>(),
+                       r["refine"].get<std::string>(), row["scene"].get<std::string>(),
+                       row["model"].get<std::string>(), row["status"].get<std::string>()});
       continue;
     }
     rot.push_back(J(row, "rot_err_deg"));
@@ -132,16 +168,20 @@ void AddJob(const json& r, Table* acc, Table* fails, Table* tim,
     accc += row["accepted"].get<bool>() && row["success"].get<bool>();
   }
   const double pct = n ? 100.0 / static_cast<double>(n) : std::nan("");
-  acc->AddRow({r["dataset"].get<std::string>(), J(r, "noise_mr"), r["method"].get<std::string>(),
+  acc->AddRow({dataset, J(r, "noise_mr"), r["method"].get<std::string>(),
                r["refine"].get<std::string>(), n, succ * pct, accd * pct, accc * pct, Median(rot),
                Median(tr), Median(res), Median(inl), nopose});
   std::vector<double> em;
   for (size_t k = 0; k < t["keypoints_s"].size(); ++k)
     em.push_back(t["keypoints_s"][k] + t["descriptors_s"][k] + t["matching_s"][k]);
-  tim->AddRow({r["dataset"].get<std::string>(), r["method"].get<std::string>(),
-               r["refine"].get<std::string>(), Median(t["view_s"]), Median(t["keypoints_s"]),
-               Median(t["descriptors_s"]), Median(t["matching_s"]), Median(em),
-               Median(t["ransac_s"]), Median(t["refine_s"])});
+  tim->AddRow({dataset, r["method"].get<std::string>(), r["refine"].get<std::string>(),
+               Median(t["view_s"]), Median(t["keypoints_s"]), Median(t["descriptors_s"]),
+               Median(t["matching_s"]), Median(em), Median(t["ransac_s"]), Median(t["refine_s"])});
+  if (!seg_s.empty()) {
+    const double s = Median(seg_s), e = Median(em);
+    seg->AddRow({dataset, r["method"].get<std::string>(), r["refine"].get<std::string>(),
+                 seg_s.size(), s, 0.89, e, 0.14, e > 0 ? s / e : std::nan("")});
+  }
   AddRotationCdf(r, rot, n, plots);
 }
 
@@ -171,7 +211,7 @@ std::vector<std::string> SbpVsFpfhFindings(const Table& acc) {
 }
 
 // Claim of 8.3: SBP descriptors + matching of a segmented view take around 0.14 s.
-Claim ExtractMatchClaim(const Table& tim) {
+Claim ExtractMatchClaim(const Table& tim, bool segmented_views) {
   Claim c;
   c.section = "8.3";
   c.claim = "Both the extraction of descriptors and matching takes around 0.14 s";
@@ -189,9 +229,45 @@ Claim ExtractMatchClaim(const Table& tim) {
     c.ours = "median descr. + matching per instance: " + list;
     c.verdict = worst <= 0.14 ? Verdict::kHolds : Verdict::kDoesNotHold;
     c.why = "every SBP configuration at most 0.14 s; measured on this machine, oracle crop views";
+    if (segmented_views)
+      c.why =
+          "every SBP configuration at most 0.14 s; measured on this machine, oracle and "
+          "segmented views";
   } else {
     c.why = "the sweep has no sbp_ransac job";
   }
+  return c;
+}
+
+// Claim of 8.3's ordering: the segmentation (0.89 s) takes longer than SBP description and
+// matching (0.14 s).
+Claim SegmentationDominatesClaim(const Table& seg) {
+  Claim c;
+  c.section = "8.3";
+  c.claim =
+      "Segmentation takes ~0.89 s, longer than the extraction of descriptors and matching "
+      "(~0.14 s)";
+  c.thesis = "0.89 s vs 0.14 s (6.4x)";
+  c.link = "table_8_3_segmented_timings";
+  std::string list;
+  double lo = std::numeric_limits<double>::infinity();
+  for (const auto& row : seg.rows) {
+    if (row[1].text != "sbp_ransac" || row[8].kind != Cell::Kind::kReal) continue;
+    lo = std::min(lo, row[8].real);
+    list += StrCat(list.empty() ? "" : "; ", row[0].text, " ", row[2].text, ": ",
+                   FormatReal(row[4].real, 4), " s vs ", FormatReal(row[6].real, 4), " s (",
+                   FormatReal(row[8].real, 2), "x)");
+  }
+  if (list.empty()) {
+    c.why = "the sweep has no segmented sbp_ransac job with a registered instance";
+    return c;
+  }
+  c.ours = "median segmentation vs SBP descr. + matching: " + list;
+  c.verdict = lo > 1.0 ? Verdict::kHolds : Verdict::kDoesNotHold;
+  c.why = lo > 1.0 ? "segmentation is the slower stage in every segmented SBP job (this machine, "
+                     "SYNTHETIC tabletop scenes)"
+                   : "in some segmented SBP job descr. + matching takes at least as long as the "
+                     "segmentation (this machine, SYNTHETIC tabletop scenes)";
   return c;
 }
 
@@ -202,13 +278,16 @@ AggregateOutput AggregateChapter8(const std::vector<JobOutcome>& jobs) {
   Table acc = RegistrationTable();
   Table tim = TimingTable();
   Table fails = FailuresTable();
+  Table seg = SegmentedTimingTable();
   std::map<std::string, Plot> plots;
   for (const auto& j : jobs)
-    if (j.ok) AddJob(j.result, &acc, &fails, &tim, &plots);
+    if (j.ok) AddJob(j.result, &acc, &fails, &tim, &seg, &plots);
   out.tables = {acc, fails, tim};
+  if (!seg.rows.empty()) out.tables.push_back(seg);
   for (auto& kv : plots) out.plots.push_back(kv.second);
   out.findings = SbpVsFpfhFindings(acc);
-  out.claims.push_back(ExtractMatchClaim(tim));
+  out.claims.push_back(ExtractMatchClaim(tim, !seg.rows.empty()));
+  if (!seg.rows.empty()) out.claims.push_back(SegmentationDominatesClaim(seg));
   return out;
 }
 
