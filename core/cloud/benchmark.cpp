@@ -447,12 +447,23 @@ BenchmarkSceneConfig ParseSceneConfig(std::string_view text_view, const std::str
       if (t.size() != 2 || *e != '\0' || !(cfg.noise_mr >= 0) || !std::isfinite(cfg.noise_mr)) {
         throw Error(StrCat(where, ": noise_mr: expected one finite number >= 0"));
       }
+    } else if (t[0] == "viewpoint") {
+      Eigen::Vector3f v;
+      bool ok = t.size() == 4;
+      for (int k = 0; ok && k < 3; ++k) {
+        char* e = nullptr;
+        v[k] = std::strtof(t[k + 1].c_str(), &e);
+        ok = *e == '\0' && std::isfinite(v[k]);
+      }
+      if (!ok)
+        throw Error(StrCat(where, ": viewpoint: expected 'viewpoint X Y Z' (finite numbers)"));
+      cfg.viewpoint = v;
     } else if (t[0] == "model") {
       if (t.size() != 4) throw Error(StrCat(where, ": model: expected 'model NAME FILE XF_FILE'"));
       cfg.models.push_back({t[1], t[2], t[3]});
     } else {
-      throw Error(
-          StrCat(where, ": unknown directive '", t[0], "', expected scene, noise_mr or model"));
+      throw Error(StrCat(where, ": unknown directive '", t[0],
+                         "', expected scene, noise_mr, viewpoint or model"));
     }
     if (end == text.size()) break;
   }
@@ -627,6 +638,7 @@ struct PendingScene {
   std::string name, config, scene;  // config may be "" (pattern layout without configs)
   double noise_mr = 0.0;
   std::vector<BenchmarkSceneConfig::Model> models;  // name, resolved model file and .xf
+  std::optional<Eigen::Vector3f> viewpoint;         // the scene config's, if any
 };
 
 double ParseNoise(const std::string& token, const std::string& where) {
@@ -714,7 +726,7 @@ std::vector<PendingScene> ListPatternScenes(const BenchmarkLayout& L) {
         out.push_back(
             {name, c.path,
              Resolve(base, ExpandPathPattern(P.config_scene_file, parts, F + "config_scene_file")),
-             config_noise, models});
+             config_noise, models, std::nullopt});
         continue;
       }
       // One scene per noise version of the listed file, found next to it.
@@ -733,7 +745,7 @@ std::vector<PendingScene> ListPatternScenes(const BenchmarkLayout& L) {
       for (const PatternMatch& v : versions) {
         const std::string token = v.captures.at("noise");
         if (!ListedLevel(P, token)) continue;
-        out.push_back({name, c.path, v.path, ParseNoise(token, v.path), models});
+        out.push_back({name, c.path, v.path, ParseNoise(token, v.path), models, std::nullopt});
       }
     }
   } else {
@@ -842,6 +854,7 @@ BenchmarkDataset LoadBenchmark(const BenchmarkLayout& L) {
       p.config = e.config;
       p.scene = Resolve(L.root, cfg.scene);
       p.noise_mr = cfg.noise_mr;
+      p.viewpoint = cfg.viewpoint;
       for (const auto& m : cfg.models)
         p.models.push_back({m.name, Resolve(L.root, m.file), Resolve(L.root, m.xf)});
       pending.push_back(std::move(p));
@@ -897,6 +910,7 @@ BenchmarkDataset LoadBenchmark(const BenchmarkLayout& L) {
     if (s.cloud.normals.size() != s.cloud.points.size()) s.cloud.normals.clear();
     OrientNormals(L.patterns, !s.faces.empty(), s.cloud.has_normals(), c.viewpoint,
                   &s.normal_orientation, &s.viewpoint);
+    if (p.viewpoint) s.viewpoint = *p.viewpoint;
     if (s.cloud.organised()) {  // organised PCD: the benchmark wants valid points only
       PointCloud dense;
       for (size_t i = 0; i < s.cloud.size(); ++i) {

@@ -21,6 +21,8 @@
 // a path containing spaces may be double-quoted):
 //   scene    <scene file>
 //   noise_mr <sigma of the added Gaussian noise, in model mesh resolutions>   (optional, default 0)
+//   viewpoint <x> <y> <z>  the sensor's position in the scene frame (optional; BenchmarkScene::
+//                          viewpoint, what clouds cut out of the scene orient their normals to)
 //   model    <model name> <model file> <ground-truth .xf file>                 (one or more)
 //
 // Index file (JSON, written by the generator; optional for user copies of the real benchmark):
@@ -222,7 +224,9 @@ struct BenchmarkScene {
   std::vector<BenchmarkInstance> instances;
   // Normals: by the faces when there are any, else like the file's normals (cloud.normals), else
   // towards `viewpoint` (scene frame), by the rule `normal_orientation` says
-  // (BenchmarkPatterns::viewpoint, the PCD header, the scan frame).
+  // (BenchmarkPatterns::viewpoint, the PCD header, the scan frame). A scene config's `viewpoint`
+  // line sets `viewpoint` whatever the rule (a mesh scene keeps kFaces; clouds cut out of it use
+  // the viewpoint).
   NormalOrientation normal_orientation = NormalOrientation::kOrigin;
   Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();
 };
@@ -253,6 +257,7 @@ struct BenchmarkSceneConfig {
   };
   std::string scene;
   double noise_mr = 0.0;
+  std::optional<Eigen::Vector3f> viewpoint;  // the 'viewpoint' line, if any
   std::vector<Model> models;
 };
 // Parses a scene config; throws hribench::Error "LABEL:LINE: ..." on an unknown directive, a

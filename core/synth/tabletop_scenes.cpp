@@ -235,8 +235,11 @@ SceneOut MakeScene(int j, const std::vector<Mesh>& models, const std::vector<dou
   const std::string scene = SceneName(j);
   const std::string scene_rel = StrCat("scenes/kinect/", scene, ".ply");
   out.files.emplace_back(scene_rel, cloud::FormatPly(scan, {}, o.scene_format));
+  const Vector3d eye = T_world_camera.translation();
+  char vp[128];
+  std::snprintf(vp, sizeof vp, "viewpoint %.9g %.9g %.9g\n", eye.x(), eye.y(), eye.z());
   std::string cfg = StrCat("# hribench tabletop scene config (core/cloud/benchmark.h)\nscene ",
-                           scene_rel, "\nnoise_mr 0\n");
+                           scene_rel, "\nnoise_mr 0\n", vp);
   const cloud::KdTree tree(scan.vertices);
   for (size_t i = 0; i < placed.size(); ++i) {
     const int mi = placed[i].model;

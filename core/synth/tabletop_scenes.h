@@ -18,7 +18,9 @@
 //   <out>/models/<model>.ply                 normalised model meshes (binary PLY)
 //   <out>/scenes/kinect/<scene>.ply          2.5D Kinect view, triangulated, base frame
 //   <out>/gt/kinect/<scene>-<model>.xf       T_scene_model (scene = base frame)
-//   <out>/configs/kinect/<scene>.txt         per-scene config (cloud/benchmark.h)
+//   <out>/configs/kinect/<scene>.txt         per-scene config (cloud/benchmark.h), the camera's
+//                                            position as its `viewpoint` (views cut out of the
+//                                            scene orient their normals towards it)
 //   <out>/index.json                         the loader's index, plus "up", "table_height" and
 //                                            per scene the camera pose and distractor count
 // Same options (seed included) -> byte-identical files, whatever `threads` is.

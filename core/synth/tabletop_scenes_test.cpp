@@ -71,6 +71,9 @@ TEST_CASE("Tabletop scenes: deterministic, loadable, objects on the table") {
         zmin = std::min(zmin, static_cast<float>((inst.T_scene_model * v.cast<double>()).z()));
       CHECK(std::abs(zmin - o.table_height) < 2e-3);
     }
+    // The scene config's viewpoint (the camera) is above the table, in front of it.
+    CHECK(s.viewpoint.z() > o.table_height);
+    CHECK(s.viewpoint.y() < 0);
     // The table top is seen: many points at its height.
     int on_table = 0;
     for (const auto& p : s.cloud.points) on_table += std::abs(p.z() - o.table_height) < 0.01;
