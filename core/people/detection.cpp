@@ -82,8 +82,8 @@ bool BackgroundModel::IsBackground(const Eigen::Vector3f& p) const {
   return background_.count(Key(Cell(p.x(), s), Cell(p.y(), s), Cell(p.z(), s))) > 0;
 }
 
-std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3f>& pts, double tol,
-                                                bool use_z) {
+std::vector<std::vector<int>> EuclideanClustersReference(const std::vector<Eigen::Vector3f>& pts,
+                                                         double tol, bool use_z) {
   const int n = static_cast<int>(pts.size());
   std::unordered_map<int64_t, std::vector<int>> grid;
   const auto key = [&](const Eigen::Vector3f& p, int dx, int dy, int dz) {
@@ -125,6 +125,145 @@ std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3
       clusters.emplace_back();
     }
     clusters[it->second].push_back(i);
+  }
+  return clusters;
+}
+
+namespace {
+// A point's cell of edge `tol`: EuclideanClustersReference joins only points whose cells differ by
+// at most one in each used axis.
+struct ClusterPoint {
+  int cx, cy, cz;  // cell of edge tol (cz = 0 in 2D), as in the reference
+};
+}  // namespace
+
+// Same graph as the reference (edges: neighbouring tol-cells and float distance <= tol), found
+// on a finer grid: cells of edge s = 0.999 tol / sqrt(dims), whose points are all within
+// 0.999 tol of each other (and in neighbouring tol-cells), so a fine cell is one node of the
+// union-find without any pairwise test; two fine cells (at most 2 apart per axis) are joined by
+// the first reference edge between their points, and pairs of fine cells already joined or whose
+// bounding boxes are farther apart than the tolerance are not tested at all. The components, and
+// so the clusters and their order, are those of the reference (core/people/detection_test.cpp
+// compares them on random, dense and tie inputs).
+std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3f>& pts, double tol,
+                                                bool use_z) {
+  const int n = static_cast<int>(pts.size());
+  const int dims = use_z ? 3 : 2;
+  const double fine = 0.999 * tol / std::sqrt(static_cast<double>(dims));
+  // Fine cells must fit the 21-bit fields of PackKey without wrapping (else: the reference).
+  constexpr int kMaxCell = (1 << 20) - 4;
+  std::vector<int64_t> fine_key(n, 0);
+  std::vector<ClusterPoint> cp(n);
+  std::vector<char> finite(n, 1);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3f& p = pts[i];
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || (use_z && !std::isfinite(p.z()))) {
+      finite[i] = 0;  // never within the tolerance of anything: a cluster of its own
+      continue;
+    }
+    const double fx = std::floor(p.x() / fine), fy = std::floor(p.y() / fine),
+                 fz = use_z ? std::floor(p.z() / fine) : 0.0;
+    if (std::abs(fx) > kMaxCell || std::abs(fy) > kMaxCell || std::abs(fz) > kMaxCell)
+      return EuclideanClustersReference(pts, tol, use_z);
+    fine_key[i] = PackKey(static_cast<int>(fx), static_cast<int>(fy), static_cast<int>(fz));
+    cp[i] = {Cell(p.x(), tol), Cell(p.y(), tol), use_z ? Cell(p.z(), tol) : 0};
+  }
+  // Fine cells: points sorted by key, one run per cell.
+  std::vector<int> order;
+  order.reserve(n);
+  for (int i = 0; i < n; ++i)
+    if (finite[i]) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return fine_key[a] != fine_key[b] ? fine_key[a] < fine_key[b] : a < b;
+  });
+  struct FineCell {
+    int begin, end;  // range in `order`
+    int x, y, z;
+    Eigen::Vector3f lo, hi;  // bounding box of the points
+  };
+  std::vector<FineCell> cells;
+  std::vector<int> node_of(n, -1);
+  std::unordered_map<int64_t, int> cell_of_key;
+  for (int k = 0; k < static_cast<int>(order.size());) {
+    const int64_t key = fine_key[order[k]];
+    FineCell c;
+    c.begin = k;
+    const Eigen::Vector3f& p = pts[order[k]];
+    c.x = static_cast<int>(std::floor(p.x() / fine));
+    c.y = static_cast<int>(std::floor(p.y() / fine));
+    c.z = use_z ? static_cast<int>(std::floor(p.z() / fine)) : 0;
+    c.lo = c.hi = p;
+    for (; k < static_cast<int>(order.size()) && fine_key[order[k]] == key; ++k) {
+      c.lo = c.lo.cwiseMin(pts[order[k]]);
+      c.hi = c.hi.cwiseMax(pts[order[k]]);
+      node_of[order[k]] = static_cast<int>(cells.size());
+    }
+    c.end = k;
+    cell_of_key.emplace(key, static_cast<int>(cells.size()));
+    cells.push_back(c);
+  }
+  const int nc = static_cast<int>(cells.size());
+  std::vector<int> parent(nc);
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto find = [&](int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  const double tol2 = tol * tol;
+  const double prune2 = tol2 * (1 + 1e-4);  // bounding boxes farther apart: no edge (float slack)
+  const int zr = use_z ? 2 : 0;
+  for (int a = 0; a < nc; ++a) {
+    const FineCell& A = cells[a];
+    for (int dx = -2; dx <= 2; ++dx)
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dz = -zr; dz <= zr; ++dz) {
+          const auto it = cell_of_key.find(PackKey(A.x + dx, A.y + dy, A.z + dz));
+          if (it == cell_of_key.end() || it->second <= a) continue;
+          const int b = it->second;
+          if (find(a) == find(b)) continue;
+          const FineCell& B = cells[b];
+          double gap2 = 0;
+          for (int ax = 0; ax < dims; ++ax) {
+            const double g = std::max({0.0, static_cast<double>(B.lo[ax]) - A.hi[ax],
+                                       static_cast<double>(A.lo[ax]) - B.hi[ax]});
+            gap2 += g * g;
+          }
+          if (gap2 > prune2) continue;
+          bool joined = false;
+          for (int u = A.begin; u < A.end && !joined; ++u) {
+            const int i = order[u];
+            for (int v = B.begin; v < B.end; ++v) {
+              const int j = order[v];
+              if (std::abs(cp[i].cx - cp[j].cx) > 1 || std::abs(cp[i].cy - cp[j].cy) > 1 ||
+                  std::abs(cp[i].cz - cp[j].cz) > 1)
+                continue;
+              Eigen::Vector3f d = pts[std::min(i, j)] - pts[std::max(i, j)];
+              if (!use_z) d.z() = 0;
+              if (d.squaredNorm() <= tol2) {
+                joined = true;
+                break;
+              }
+            }
+          }
+          if (joined) {
+            const int ra = find(a), rb = find(b);
+            parent[std::max(ra, rb)] = std::min(ra, rb);
+          }
+        }
+  }
+  std::vector<int> cluster_of_root(nc, -1);
+  std::vector<std::vector<int>> clusters;
+  for (int i = 0; i < n; ++i) {
+    if (node_of[i] < 0) {  // non-finite point
+      clusters.push_back({i});
+      continue;
+    }
+    const int r = find(node_of[i]);
+    if (cluster_of_root[r] < 0) {
+      cluster_of_root[r] = static_cast<int>(clusters.size());
+      clusters.emplace_back();
+    }
+    clusters[cluster_of_root[r]].push_back(i);
   }
   return clusters;
 }

@@ -91,10 +91,16 @@ struct DetectionTrace {
   std::vector<int> detection_of;
 };
 
-// Euclidean clustering of points (2D: x, y only; 3D: x, y, z) with a grid of cell `tolerance`;
-// returns the clusters' point indices, each sorted, clusters ordered by their smallest index.
+// Euclidean clustering of points (2D: x, y only; 3D: x, y, z): two points are joined when they lie
+// in neighbouring cells of edge `tolerance` and their (float) distance is <= tolerance; returns the
+// clusters' point indices, each sorted, clusters ordered by their smallest index.
 std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3f>& points,
                                                 double tolerance, bool use_z);
+// The algorithm EuclideanClusters replaced (issue 17): every point tests every point of the 3x3
+// (3x3x3) neighbouring cells, quadratic in the points of a cell. Same output; kept as the
+// reference of the tests and of `hribench bench people-clustering`.
+std::vector<std::vector<int>> EuclideanClustersReference(const std::vector<Eigen::Vector3f>& points,
+                                                         double tolerance, bool use_z);
 
 // The whole pipeline on one scan. `robot_xy` (nullptr if no robot) is the robot's pose. `trace`
 // (optional) receives what became of every return.

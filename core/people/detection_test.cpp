@@ -1,6 +1,10 @@
 #include "core/people/detection.h"
 
+#include <algorithm>
 #include <catch.hpp>
+#include <cmath>
+#include <limits>
+#include <random>
 
 using namespace hribench::people;
 
@@ -104,4 +108,91 @@ TEST_CASE("the trace accounts for every foreground return without changing the r
   CHECK(trace.clusters.size() == 8);
   for (const auto f : trace.clusters) CHECK(f == ClusterFate::kTooSmall);
   CHECK(std::string(ClusterFateName(ClusterFate::kTooSmall)) == "too_small");
+}
+
+namespace {
+// Points uniform in a box, on a lattice of step `q` (many exact ties at the tolerance when the
+// tolerance is a multiple of q) or continuous (q = 0).
+std::vector<Eigen::Vector3f> RandomPoints(std::mt19937* rng, int n, float lo, float hi, float q) {
+  std::uniform_real_distribution<float> u(lo, hi);
+  std::vector<Eigen::Vector3f> p;
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector3f v(u(*rng), u(*rng), u(*rng));
+    if (q > 0) v = (v / q).array().round().matrix() * q;
+    p.push_back(v);
+  }
+  return p;
+}
+}  // namespace
+
+TEST_CASE("EuclideanClusters equals the reference algorithm (random, dense, ties)", "[people]") {
+  std::mt19937 rng(17);
+  int cases = 0, multi = 0;
+  for (int round = 0; round < 60; ++round) {
+    for (bool use_z : {false, true}) {
+      const double tol = round % 3 == 0 ? 0.3 : (round % 3 == 1 ? 0.25 : 0.1);
+      // Sparse (many small clusters), dense (people near the sensor), lattice (ties).
+      const int n = 50 + static_cast<int>(rng() % 1500);
+      const float span = round % 4 == 0 ? 0.6f : (round % 4 == 1 ? 3.f : 12.f);
+      const float q = round % 5 == 0 ? 0.05f : (round % 5 == 1 ? 0.1f : 0.f);
+      auto pts = RandomPoints(&rng, n, -span, span, q);
+      if (round % 7 == 0)  // offset far from the origin: cells of negative and large indices
+        for (auto& v : pts) v += Eigen::Vector3f(-1234.5f, 987.25f, 3.f);
+      const auto want = EuclideanClustersReference(pts, tol, use_z);
+      const auto got = EuclideanClusters(pts, tol, use_z);
+      REQUIRE(got == want);
+      ++cases;
+      multi += want.size() > 1 && want.size() < pts.size();
+    }
+  }
+  CHECK(cases == 120);
+  CHECK(multi > 60);  // most inputs have non-trivial clusterings
+}
+
+TEST_CASE("EuclideanClusters: exact ties at the tolerance, chains, recorded-like scans",
+          "[people]") {
+  // Pairs exactly `tol` apart (exact in float: multiples of 1/8) along x, y, the 3-4-5 diagonal
+  // and z, and pairs just beyond.
+  const double tol = 0.625;
+  std::vector<Eigen::Vector3f> pts = {
+      {0.f, 0.f, 0.f},       {0.625f, 0.f, 0.f},      {0.625f, 0.625f, 0.f}, {1.f, 1.125f, 0.f},
+      {5.f, 5.f, 0.f},       {5.375f, 5.50001f, 0.f}, {-2.f, -2.f, 0.f},     {-2.f, -2.f, 0.625f},
+      {-2.f, -2.f, 1.2501f}, {10.f, 10.f, 0.f}};
+  for (bool use_z : {false, true}) {
+    const auto want = EuclideanClustersReference(pts, tol, use_z);
+    CHECK(EuclideanClusters(pts, tol, use_z) == want);
+  }
+  CHECK(EuclideanClusters(pts, tol, true)[0] == std::vector<int>{0, 1, 2, 3});
+  // A long chain of points ~0.3 m apart (float steps around the tolerance), and 0.3001 m apart.
+  std::vector<Eigen::Vector3f> chain, broken;
+  for (int i = 0; i < 200; ++i) {
+    chain.emplace_back(0.3f * static_cast<float>(i), 0.f, 0.f);
+    broken.emplace_back(0.3001f * static_cast<float>(i), 0.f, 0.f);
+  }
+  CHECK(EuclideanClusters(chain, 0.3, false) == EuclideanClustersReference(chain, 0.3, false));
+  CHECK(EuclideanClusters(broken, 0.3, false).size() == 200);
+  // Scan-like: people as VLP-16 ring columns near and far, interleaved indices as a scan orders
+  // them, plus noise returns.
+  std::mt19937 rng(5);
+  std::normal_distribution<float> g(0.f, 0.01f);
+  std::vector<Eigen::Vector3f> scan;
+  for (int ring = 0; ring < 16; ++ring)
+    for (int person = 0; person < 7; ++person) {
+      const float x = 0.6f + 0.45f * static_cast<float>(person), y = 0.3f * person;
+      for (float a = -0.25f; a <= 0.25f; a += 0.005f)
+        scan.emplace_back(x + g(rng), y + a + g(rng), 0.1f * static_cast<float>(ring));
+    }
+  for (auto& v : RandomPoints(&rng, 300, -8.f, 8.f, 0.f)) scan.push_back(v);
+  for (bool use_z : {false, true}) {
+    const auto want = EuclideanClustersReference(scan, 0.3, use_z);
+    CHECK(EuclideanClusters(scan, 0.3, use_z) == want);
+  }
+  // A NaN height is ignored on the ground plane (as in the reference); a NaN x is a cluster of
+  // its own (the reference's cell of a NaN is undefined behaviour, so it is not compared).
+  auto odd = scan;
+  odd[10].z() = std::numeric_limits<float>::quiet_NaN();
+  CHECK(EuclideanClusters(odd, 0.3, false) == EuclideanClustersReference(odd, 0.3, false));
+  odd[3] = Eigen::Vector3f(std::nanf(""), 0.f, 0.f);
+  const auto with_nan = EuclideanClusters(odd, 0.3, false);
+  CHECK(std::count(with_nan.begin(), with_nan.end(), std::vector<int>{3}) == 1);
 }
