@@ -136,10 +136,12 @@ TEST_CASE("chapter5 end to end on a tiny Retrieval dataset") {
   const std::string html = ReadFile(d + "/r6/report.html");
   CHECK(html.find(synthetic) != std::string::npos);
   // The generator's measured fidelity against real scans is a warning of every synthetic run.
-  CHECK(html.find("SYNTHETIC data: how hribench&#39;s generated Random Views compare") !=
-            std::string::npos ||
-        html.find("SYNTHETIC data: how hribench's generated Random Views compare") !=
-            std::string::npos);
+  const bool warned =
+      html.find("SYNTHETIC data: how hribench&#39;s generated Random Views compare") !=
+          std::string::npos ||
+      html.find("SYNTHETIC data: how hribench's generated Random Views compare") !=
+          std::string::npos;
+  CHECK(warned);
 
   // Swap two scene files in place (scene_000 at noise 0.1 and at 0.3: same pose, so the ground
   // truth still holds). The cache sees the data: the jobs that read the changed file are
