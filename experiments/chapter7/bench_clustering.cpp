@@ -18,7 +18,6 @@
 #include "core/synth/inlida.h"
 #include "core/util/error.h"
 #include "core/util/timer.h"
-#include "experiments/chapter7/options.h"
 #include "experiments/harness/experiment.h"
 #include "experiments/harness/home.h"
 
@@ -52,9 +51,10 @@ void PeopleClusteringBench(BenchContext& ctx) {
   std::fprintf(stderr, "people-clustering: %s (%s)\n", dir.c_str(),
                full ? "full data" : "small data: data/inlida absent");
   const synth::InlidaSequence seq = synth::ReadInlidaSequence(dir);
-  // The chapter's defaults (the detector of configs/chapter7.yaml).
-  const ch7::Chapter7Options o = ch7::Chapter7FromParams({{"dataset.root", Value(dir)}});
-  pp::DetectorOptions det = o.detector;
+  // The struct defaults, which are the chapter's (`hribench list`: params.detector.*, nn.*).
+  pp::DetectorOptions det;
+  const pp::NearestNeighbourOptions nn;
+
   // The background of configs/chapter7.yaml's 20 agent-free frames (fewer if the data has fewer).
   const int bg_frames = std::min(20, seq.background_frames);
   pp::BackgroundModel bg(det.background);
@@ -62,7 +62,7 @@ void PeopleClusteringBench(BenchContext& ctx) {
     bg.AddFrame(ToWorldPoints(cloud::ReadPcd(seq.BackgroundPath(k)).cloud, seq.T_world_sensor));
   bg.Build();
   const int frames = ctx.quick ? std::min(seq.frames, 200) : seq.frames;
-  pp::NearestNeighbourTracker tracker(o.nn);
+  pp::NearestNeighbourTracker tracker(nn);
   double pipe_ms = 0, bg_ms = 0, out_ms = 0, cl_ms = 0, track_ms = 0, worst_ms = 0;
   double old2 = 0, new2 = 0, old3 = 0, new3 = 0;
   long long kept_points = 0;
