@@ -41,11 +41,8 @@ TEST_CASE("chapter8 end to end on a tiny Retrieval dataset") {
     WARN("data/meshes not installed (scripts/fetch-meshes.sh); skipping");
     return;
   }
-  const std::string d =
-      (fs::temp_directory_path() / ("hribench-chapter8-test-" + std::to_string(::getpid())))
-          .string();
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const hribench::testing::TempDir tmp("hribench-chapter8-test");  // removed on every exit
+  const std::string& d = tmp.path;
   const std::string src = HRIBENCH_SOURCE_DIR;
   auto g = hribench::testing::RunHribench(
       "data tombari --config " + src + "/configs/datasets/tombari-small.yaml --out " + d +
@@ -95,7 +92,6 @@ TEST_CASE("chapter8 end to end on a tiny Retrieval dataset") {
                                           d + "/c3 --out " + d + "/r3");
   CHECK(c.code == 1);
   CHECK(c.out.find(d + "/nowhere") != std::string::npos);
-  fs::remove_all(d);
 }
 
 TEST_CASE("chapter8 segmented view on tabletop scenes: a good prior segments, a bad one fails") {
@@ -104,11 +100,8 @@ TEST_CASE("chapter8 segmented view on tabletop scenes: a good prior segments, a 
     WARN("data/meshes not installed (scripts/fetch-meshes.sh); skipping");
     return;
   }
-  const std::string d =
-      (fs::temp_directory_path() / ("hribench-chapter8-seg-test-" + std::to_string(::getpid())))
-          .string();
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const hribench::testing::TempDir tmp("hribench-chapter8-seg-test");  // removed on every exit
+  const std::string& d = tmp.path;
   const std::string src = HRIBENCH_SOURCE_DIR;
   auto g = hribench::testing::RunHribench(
       "data tabletop --config " + src + "/configs/datasets/tabletop-small.yaml --out " + d +
@@ -157,5 +150,4 @@ TEST_CASE("chapter8 segmented view on tabletop scenes: a good prior segments, a 
     ++rows;
   }
   CHECK(static_cast<int>(rows) == n);
-  fs::remove_all(d);
 }
