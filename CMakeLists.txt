@@ -27,6 +27,7 @@ function(hribench_target_options tgt)
 endfunction()
 
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)  # libcrypto's SHA-256 (core/util/hash.cpp)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)

@@ -55,7 +55,9 @@ data-chapter7: build
 data-chapter3: build
 	@if [ -f configs/datasets/imageclef2012-synth$(SUFFIX).yaml ]; then \
 	  $(HRIBENCH) data rooms --config configs/datasets/imageclef2012-synth$(SUFFIX).yaml; fi
-	@if [ -f configs/datasets/imageclef2013-synth$(SUFFIX).yaml ]; then \
+	@# 2013 (RGB + PCD) is read only by chapter3-3dsp: none in the full profile (22 GB unused)
+	@if [ -f configs/datasets/imageclef2013-synth$(SUFFIX).yaml ] && \
+	    [ -f configs/chapter3-3dsp$(SUFFIX).yaml ]; then \
 	  $(HRIBENCH) data rooms --config configs/datasets/imageclef2013-synth$(SUFFIX).yaml; fi
 
 # --- reproductions -----------------------------------------------------------------------------

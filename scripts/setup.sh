@@ -11,7 +11,7 @@ PACKAGES=(
   gnuplot-nox
   libvlfeat-dev libembree-dev libtbb-dev
   libcgal-demo
-  nlohmann-json3-dev zlib1g-dev libpng-dev libjpeg-dev
+  nlohmann-json3-dev zlib1g-dev libpng-dev libjpeg-dev libssl-dev
   clang libclang-rt-14-dev clang-format ccache
   sctk libpocketsphinx-dev pocketsphinx-en-us espeak-ng flite festival festvox-kallpc16k festvox-us-slt-hts
   # Only for the browser check of the reports (browser_check_test, `hribench report --check`,

@@ -13,6 +13,13 @@
 namespace hribench::learn {
 namespace {
 void Silent(const char*) {}
+// libsvm's cache per problem: the option, or (0) the whole n x n matrix of floats plus libsvm's
+// per-row bookkeeping, never under libsvm's default of 100 MB.
+double CacheMb(const SvmOptions& o, int n) {
+  if (o.cache_mb > 0.0) return o.cache_mb;
+  const double whole = (static_cast<double>(n) * n * sizeof(float) + 64.0 * n) / 1048576.0;
+  return std::max(100.0, 1.05 * whole + 1.0);
+}
 std::once_flag g_silence_once;
 // One C-SVC per class on the libsvm rows (precomputed-kernel or feature layout).
 std::vector<BinarySvm> TrainBinaries(std::vector<svm_node*>& rows, const std::vector<int>& labels,
@@ -40,7 +47,7 @@ std::vector<BinarySvm> TrainBinaries(std::vector<svm_node*>& rows, const std::ve
     param.svm_type = C_SVC;
     param.kernel_type = kernel_type;
     param.gamma = gamma;
-    param.cache_size = options.cache_mb;
+    param.cache_size = CacheMb(options, n);
     param.eps = options.epsilon;
     param.C = options.c;
     param.shrinking = options.shrinking ? 1 : 0;
@@ -62,12 +69,13 @@ std::vector<BinarySvm> TrainBinaries(std::vector<svm_node*>& rows, const std::ve
   });
   return binaries;
 }
+
 }  // namespace
 
 std::string SvmOptions::Check() const {
   if (!(c > 0.0)) return StrCat("svm.c must be > 0, got ", c);
   if (!(epsilon > 0.0)) return StrCat("svm.epsilon must be > 0, got ", epsilon);
-  if (!(cache_mb > 0.0)) return StrCat("svm.cache_mb must be > 0, got ", cache_mb);
+  if (!(cache_mb >= 0.0)) return StrCat("svm.cache_mb must be >= 0 (0 = whole Q), got ", cache_mb);
   if (threads < 0) return "svm.threads must be >= 0";
   return "";
 }

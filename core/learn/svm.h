@@ -16,8 +16,11 @@ struct SvmOptions {
   double c = 10.0;
   // Stopping tolerance of libsvm's solver (libsvm -e).
   double epsilon = 1e-3;
-  // libsvm kernel cache per binary problem, MB (libsvm -m).
-  double cache_mb = 100.0;
+  // libsvm kernel cache per binary problem, MB (libsvm -m); 0 = room for the whole Q matrix of
+  // the problem (n^2 floats, at least libsvm's 100 MB default), so that no kernel row is computed
+  // twice. The cache size changes libsvm's speed, never its result; with the whole matrix the
+  // one-vs-all training of a full-profile fold is 1.4-1.9x faster (`hribench bench svm`).
+  double cache_mb = 0.0;
   // libsvm shrinking heuristic (libsvm -h).
   bool shrinking = true;
   // Threads: binary problems are trained in parallel (results do not depend on it).

@@ -1,1 +1,1 @@
-hribench_module(util DEPS Eigen3::Eigen Threads::Threads)
+hribench_module(util DEPS Eigen3::Eigen Threads::Threads OpenSSL::Crypto)

@@ -1,4 +1,7 @@
-// SHA-256 for content addressing (stage keys, artifact contents, job hashes).
+// SHA-256 for content addressing (stage keys, artifact contents, job hashes). OpenSSL's libcrypto
+// computes it (SHA-NI where the CPU has it: ~1.6 GB/s here, against 166 MB/s for the portable
+// implementation this replaced; every cache read of a 386 MB full-profile distance matrix is
+// hashed, see docs/chapter3.md).
 #pragma once
 
 #include <array>
@@ -11,6 +14,9 @@ namespace hribench {
 class Sha256 {
  public:
   Sha256();
+  ~Sha256();
+  Sha256(const Sha256&) = delete;
+  Sha256& operator=(const Sha256&) = delete;
   Sha256& Update(const void* data, size_t n);
   Sha256& Update(std::string_view s) { return Update(s.data(), s.size()); }
   // Finishes and returns the 32-byte digest; the object must not be updated afterwards.
@@ -19,11 +25,7 @@ class Sha256 {
   std::string HexDigest();
 
  private:
-  void Block(const uint8_t* p);
-  uint32_t h_[8];
-  uint8_t buf_[64];
-  size_t buf_len_ = 0;
-  uint64_t total_ = 0;
+  void* ctx_;  // EVP_MD_CTX (OpenSSL stays inside hash.cpp)
 };
 
 // Hex SHA-256 of a string.

@@ -1,5 +1,5 @@
-// `hribench bench chapter3`: per-frame generate + classify time of the largest DLC descriptor of the
-// thesis (Table 3.2: visual |D|=100 L=2 Y + depth |D|=100 L=2 Y, |x| = 800) at 1 and 2 threads,
+// `hribench bench chapter3`: per-frame generate + classify time of the largest DLC descriptor of
+// the thesis (Table 3.2: visual |D|=100 L=2 Y + depth |D|=100 L=2 Y, |x| = 800) at 1 and 2 threads,
 // per-phase times (Table 3.1), and the same pipeline built from OpenCV parts (cv::SIFT +
 // cv::BOWImgDescriptorExtractor + cv::ml::SVM, core/image/dsift_opencv_baseline.h), all measured in
 // one run on the same procedurally generated 640x480 visual + depth frames (9 classes).
@@ -7,6 +7,7 @@
 // lower accuracy.
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -23,8 +24,6 @@
 #include "core/util/timer.h"
 #include "experiments/harness/experiment.h"
 
-#include <ctime>
-
 namespace hribench::exp {
 namespace {
 
@@ -34,18 +33,25 @@ constexpr int kW = 640, kH = 480, kClasses = 9;
 // Texture of a horizontal strip: 0 flat, 1 vertical stripes, 2 horizontal stripes, 3 checker,
 // 4 diagonal stripes. Each class is a stack of 4 strips; classes share strips so that a single
 // strip never identifies a class.
-constexpr int kStrips[kClasses][4] = {{0, 1, 1, 2}, {1, 0, 1, 2}, {3, 1, 0, 2}, {0, 3, 3, 4},
-                                      {4, 4, 1, 0}, {2, 1, 4, 3}, {1, 1, 2, 2}, {3, 0, 4, 1},
-                                      {0, 2, 3, 1}};
+constexpr int kStrips[kClasses][4] = {{0, 1, 1, 2}, {1, 0, 1, 2}, {3, 1, 0, 2},
+                                      {0, 3, 3, 4}, {4, 4, 1, 0}, {2, 1, 4, 3},
+                                      {1, 1, 2, 2}, {3, 0, 4, 1}, {0, 2, 3, 1}};
 
 float Texture(int t, int x, int y, double period, double phase) {
   const double k = 2.0 * M_PI / period;
   switch (t) {
-    case 1: return static_cast<float>(0.5 + 0.5 * std::sin(k * x + phase));
-    case 2: return static_cast<float>(0.5 + 0.5 * std::sin(k * y + phase));
-    case 3: return ((static_cast<int>((x + phase * 10) / period) + static_cast<int>(y / period)) & 1) ? 1.f : 0.f;
-    case 4: return static_cast<float>(0.5 + 0.5 * std::sin(k * (x + y) * 0.7071 + phase));
-    default: return 0.5f;
+    case 1:
+      return static_cast<float>(0.5 + 0.5 * std::sin(k * x + phase));
+    case 2:
+      return static_cast<float>(0.5 + 0.5 * std::sin(k * y + phase));
+    case 3:
+      return ((static_cast<int>((x + phase * 10) / period) + static_cast<int>(y / period)) & 1)
+                 ? 1.f
+                 : 0.f;
+    case 4:
+      return static_cast<float>(0.5 + 0.5 * std::sin(k * (x + y) * 0.7071 + phase));
+    default:
+      return 0.5f;
   }
 }
 
@@ -61,11 +67,15 @@ void Scene(int cls, Rng& rng, ImageF* visual, ImageF* depth) {
     const double period = rng.Uniform(8, 24), phase = rng.Uniform(0, 6.28);
     for (int y = bounds[s]; y < bounds[s + 1]; ++y)
       for (int x = 0; x < kW; ++x)
-        visual->at(x, y) = static_cast<float>(bright + contrast * (Texture(kStrips[cls][s], static_cast<int>(x + shift), y, period, phase) - 0.5));
+        visual->at(x, y) = static_cast<float>(
+            bright +
+            contrast *
+                (Texture(kStrips[cls][s], static_cast<int>(x + shift), y, period, phase) - 0.5));
   }
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) {
-      // Back wall, floor below the horizon (closer towards the bottom), a class-dependent side wall.
+      // Back wall, floor below the horizon (closer towards the bottom), a class-dependent side
+      // wall.
       double d = wall;
       if (y > kH / 2) d = std::min(d, 1.5 * (kH / 2.0) / (y - kH / 2.0 + 1e-3));
       if ((cls % 3) == 0 && x < kW / 5) d = std::min(d, 1.0 + x * 0.01);
@@ -73,8 +83,10 @@ void Scene(int cls, Rng& rng, ImageF* visual, ImageF* depth) {
     }
   // Class-independent clutter: boxes in both images.
   for (int b = 0; b < 3; ++b) {
-    const int x0 = static_cast<int>(rng.UniformInt(0, kW - 120)), y0 = static_cast<int>(rng.UniformInt(0, kH - 90));
-    const int w = static_cast<int>(rng.UniformInt(40, 120)), h = static_cast<int>(rng.UniformInt(30, 90));
+    const int x0 = static_cast<int>(rng.UniformInt(0, kW - 120)),
+              y0 = static_cast<int>(rng.UniformInt(0, kH - 90));
+    const int w = static_cast<int>(rng.UniformInt(40, 120)),
+              h = static_cast<int>(rng.UniformInt(30, 90));
     const int t = static_cast<int>(rng.UniformInt(0, 4));
     const double per = rng.Uniform(6, 20), dz = rng.Uniform(0.8, 3.0) / 10.0;
     for (int y = y0; y < y0 + h; ++y)
@@ -83,8 +95,10 @@ void Scene(int cls, Rng& rng, ImageF* visual, ImageF* depth) {
         depth->at(x, y) = std::min(depth->at(x, y), static_cast<float>(dz));
       }
   }
-  for (float& v : visual->data) v = std::clamp(v + static_cast<float>(rng.Normal(0, 0.03)), 0.f, 1.f);
-  for (float& v : depth->data) v = std::clamp(v + static_cast<float>(rng.Normal(0, 0.005)), 0.f, 1.f);
+  for (float& v : visual->data)
+    v = std::clamp(v + static_cast<float>(rng.Normal(0, 0.03)), 0.f, 1.f);
+  for (float& v : depth->data)
+    v = std::clamp(v + static_cast<float>(rng.Normal(0, 0.005)), 0.f, 1.f);
 }
 
 // CPU time of the calling thread, ms: robust to other processes sharing the cores.
@@ -116,14 +130,16 @@ struct Ours {
   }
   std::vector<float> Descriptor(const ImageF& v, const ImageF& d, int threads) const {
     std::vector<float> h[2];
-    ParallelFor(2, threads, [&](size_t b) { h[b] = Histogram(static_cast<int>(b), b == 0 ? v : d); });
+    ParallelFor(2, threads,
+                [&](size_t b) { h[b] = Histogram(static_cast<int>(b), b == 0 ? v : d); });
     h[0].insert(h[0].end(), h[1].begin(), h[1].end());
     return h[0];
   }
   int Classify(const std::vector<float>& x, int threads) const {
     std::vector<double> k(svm.num_train(), 0.0);
     ParallelFor(svs.size(), threads, [&](size_t i) {
-      k[svs[i]] = std::exp(-learn::Chi2Distance(x.data(), train.row(svs[i]).data(), static_cast<int>(x.size())) / a);
+      k[svs[i]] = std::exp(
+          -learn::Chi2Distance(x.data(), train.row(svs[i]).data(), static_cast<int>(x.size())) / a);
     });
     std::vector<double> m(kClasses);
     svm.Margins(k.data(), m.data());
@@ -169,7 +185,8 @@ void Chapter3Bench(BenchContext& ctx) {
   ours.train.resize(static_cast<Eigen::Index>(tv.size()), 800);
   for (size_t i = 0; i < tv.size(); ++i) {
     const std::vector<float> x = ours.Descriptor(tv[i], td[i], ctx.threads);
-    ours.train.row(static_cast<Eigen::Index>(i)) = Eigen::Map<const Eigen::RowVectorXf>(x.data(), 800);
+    ours.train.row(static_cast<Eigen::Index>(i)) =
+        Eigen::Map<const Eigen::RowVectorXf>(x.data(), 800);
   }
   const learn::Matrix dist = learn::Chi2DistanceMatrix(ours.train, ctx.threads);
   ours.a = learn::MeanPairDistance(dist);
@@ -290,6 +307,51 @@ void Chi2Bench(BenchContext& ctx) {
   }
 }
 
+// `hribench bench svm`: the one-vs-all libsvm training of a Chapter 3 full-profile CV fold (9
+// classes, n = 6,400 training frames on a precomputed exp-chi2 kernel; --quick: n = 1,600) with
+// libsvm's default 100 MB kernel cache and with the cache the harness now gives it (room for the
+// whole Q matrix, SvmOptions::cache_mb = 0). Both must give bit-identical models (support
+// vectors, coefficients, rho); the bench fails otherwise. The histograms are class prototypes on a
+// shared background plus noise, so the classes overlap and most frames are support vectors.
+void SvmBench(BenchContext& ctx) {
+  const int n = ctx.quick ? 1600 : 6400, bins = 300;
+  Rng rng(19);
+  std::vector<int> y(n);
+  for (int i = 0; i < n; ++i) y[i] = static_cast<int>(rng.UniformInt(0, kClasses - 1));
+  learn::FeatureMatrix proto(kClasses + 1, bins), x(n, bins);
+  for (Eigen::Index i = 0; i < proto.size(); ++i)
+    proto.data()[i] = rng.Uniform() < 0.6 ? 0.f : static_cast<float>(rng.Uniform());
+  for (int i = 0; i < n; ++i) {
+    for (int b = 0; b < bins; ++b)
+      x(i, b) = 0.85f * proto(kClasses, b) + 0.15f * proto(y[i], b) +
+                static_cast<float>(0.5 * rng.Uniform());
+    x.row(i) /= x.row(i).sum();
+  }
+  learn::Matrix k = learn::Chi2DistanceMatrix(x, std::max(1, ctx.threads));
+  learn::ExpChi2KernelInPlace(&k, learn::MeanPairDistance(k));
+  std::vector<double> secs;
+  std::string reference;
+  for (const double cache_mb : {100.0, 0.0}) {
+    learn::SvmOptions o;
+    o.threads = std::max(1, ctx.threads);
+    o.cache_mb = cache_mb;
+    Timer t;
+    const learn::OneVsAllSvm m = learn::OneVsAllSvm::Train(k, y, kClasses, o);
+    secs.push_back(t.Seconds());
+    ctx.Report(cache_mb > 0 ? "train_cache_100mb" : "train_cache_whole_q", secs.back(), "s");
+    if (reference.empty()) {
+      reference = m.Serialize();
+      ctx.Report("support_vectors_union", static_cast<double>(m.SupportVectors().size()),
+                 "of " + std::to_string(n));
+    } else {
+      HRIBENCH_CHECK_MSG(m.Serialize() == reference,
+                         "svm bench: the whole-Q cache trained a different model");
+    }
+  }
+  ctx.Report("speedup_whole_q_cache", secs[0] / secs[1], "x");
+  ctx.Report("whole_q_cache", n * static_cast<double>(n) * sizeof(float) / 1048576.0, "MB");
+}
+
 // `hribench bench pca`: PCA of the 11,220-value concatenation to k = 800 on n = 3,200 samples (half
 // a full-profile training fold), full Gram eigendecomposition vs block subspace iteration, in one
 // run; reports the captured variance (the data are 9 prototypes + isotropic noise: beyond the
@@ -329,6 +391,12 @@ HRIBENCH_REGISTER(RegisterBench(
      "PCA 11,220 -> 800 dimensions on 3,200 samples: full Gram eigendecomposition vs block "
      "subspace iteration",
      PcaBench}));
+
+HRIBENCH_REGISTER(RegisterBench(
+    {"svm",
+     "one-vs-all libsvm on a 9-class exp-chi2 kernel (n = 6,400, a full-profile CV fold): 100 MB "
+     "vs whole-Q kernel cache; models bit-identical",
+     SvmBench}));
 
 HRIBENCH_REGISTER(RegisterBench(
     {"chi2",

@@ -10,6 +10,7 @@
 #include "core/learn/oisvm_online.h"
 #include "core/learn/serialize.h"
 #include "core/util/hash.h"
+#include "core/util/parallel.h"
 #include "core/util/timer.h"
 
 namespace hribench::exp::ch3 {
@@ -155,6 +156,29 @@ const DistPair& DlcEvaluator::Parent(size_t a) {
   return parent_;
 }
 
+std::vector<std::vector<Evaluation>> DlcEvaluator::EvaluateAll(
+    const std::vector<std::pair<size_t, size_t>>& pairs, int workers) {
+  std::vector<std::vector<Evaluation>> out(pairs.size());
+  const size_t w = std::min(pairs.size(), static_cast<size_t>(std::max(1, workers)));
+  if (w <= 1) {
+    for (size_t p = 0; p < pairs.size(); ++p)
+      out[p] = Evaluate(pairs[p].first, pairs[p].second, nullptr);
+    return out;
+  }
+  // One pair per thread instead of one pair on all threads: a pair's SVMs are 9 binary problems
+  // (5 + 4 on 2 threads) between single-threaded steps (cache read, kernel, margins).
+  EvalKeys one = keys_;
+  one.classifier.svm.threads = 1;
+  ParallelFor(w, static_cast<int>(w), [&](size_t k) {
+    DlcEvaluator local(ctx_, frames_, hist_, one);
+    for (size_t p = k * pairs.size() / w; p < (k + 1) * pairs.size() / w; ++p) {
+      out[p] = local.Evaluate(pairs[p].first, pairs[p].second, nullptr);
+      ctx_.Log(StrCat("DLC pair ", p + 1, "/", pairs.size(), " done (worker ", k + 1, "/", w, ")"));
+    }
+  });
+  return out;
+}
+
 void DlcEvaluator::DropParent() { parent_ = DistPair(), held_ = hist_.specs.size(); }
 
 std::vector<Evaluation> DlcEvaluator::Evaluate(size_t a, size_t b, TrainedModel* model) {
@@ -198,6 +222,8 @@ std::vector<CombinationResult> EvaluateCombinations(JobContext& ctx, const Chapt
   for (size_t dd : sel_d)
     for (size_t vv : sel_v) pairs.push_back({dd, vv}), kinds.push_back("depth_visual");
   std::vector<CombinationResult> out(pairs.size());
+  const std::vector<std::vector<Evaluation>> all_dlcs =
+      dlc.EvaluateAll(pairs, std::max(1, ctx.threads()));
   for (size_t p = 0; p < pairs.size(); ++p) {
     const auto [a, b] = pairs[p];
     CombinationResult& c = out[p];
@@ -206,7 +232,7 @@ std::vector<CombinationResult> EvaluateCombinations(JobContext& ctx, const Chapt
     c.b = selection.IdOf(b);
     c.size_a = hist.specs[a].size();
     c.size_b = hist.specs[b].size();
-    const std::vector<Evaluation> dlcs = dlc.Evaluate(a, b, nullptr);
+    const std::vector<Evaluation>& dlcs = all_dlcs[p];
     for (size_t t = 0; t < frames.tests.size(); ++t) {
       const auto& sa = singles.evals[a][t];
       const auto& sb = singles.evals[b][t];

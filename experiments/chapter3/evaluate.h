@@ -64,6 +64,11 @@ class DlcEvaluator {
       : ctx_(ctx), frames_(frames), hist_(hist), keys_(keys), held_(hist.specs.size()) {}
   // Evaluations per test sequence; `model`, when given, receives the trained classifier.
   std::vector<Evaluation> Evaluate(size_t a, size_t b, TrainedModel* model);
+  // Evaluate() of every pair, `workers` pairs at a time (each on one thread, with its own held
+  // parent; the pairs are split into contiguous runs so consecutive pairs share a parent). The
+  // results are those of Evaluate(), whatever `workers` (the stages do not depend on threads).
+  std::vector<std::vector<Evaluation>> EvaluateAll(
+      const std::vector<std::pair<size_t, size_t>>& pairs, int workers);
   void DropParent();
 
  private:

@@ -86,25 +86,32 @@ std::vector<PcaResult> EvaluatePca(JobContext& ctx, const Chapter3Options& o,
     spec.params["dims"] = Value(dv);
     return spec;
   };
-  // Cross-validation: PCA fitted on the training folds only.
+  // Cross-validation: PCA fitted on the training folds only; and the test stage, PCA fitted on all
+  // training frames. The eleven stages run `threads` at a time, the test stage first (it is the
+  // longest: 7,112 frames against 6,400 per fold), so that it does not run alone at the end.
   std::vector<std::vector<double>> cv(dims.size(), std::vector<double>(nf));
   const StageSpec fold_spec = pca_spec(kPcaFoldStage);
-  ParallelFor(static_cast<size_t>(nf), threads, [&](size_t f) {
-    const std::vector<double> accs = PcaFold(ctx, frames, keys, fold_spec, ctr, dims, f, nf);
-    for (size_t k = 0; k < dims.size(); ++k) cv[k][f] = accs[k];
-  });
   const size_t nt = frames.tests.size();
-  const Artifact test_art = ctx.Stage(pca_spec(kPcaTestStage), [&] {
-    learn::PcaOptions po;
-    po.components = *std::max_element(dims.begin(), dims.end());
-    const learn::Pca pca = learn::Pca::Fit(ctr, po);
-    const FeatureMatrix ptr = pca.Transform(ctr), pte = pca.Transform(cte);
-    std::vector<double> accs;  // k-major: dims x tests
-    for (int k : dims)
-      for (double a :
-           EvalK(ptr, pte, k, frames.y_train, frames.y_test, frames.classes, keys.classifier))
-        accs.push_back(a);
-    return PackDoubles(accs);
+  Artifact test_art;
+  ParallelFor(static_cast<size_t>(nf) + 1, threads, [&](size_t task) {
+    if (task > 0) {
+      const size_t f = task - 1;
+      const std::vector<double> accs = PcaFold(ctx, frames, keys, fold_spec, ctr, dims, f, nf);
+      for (size_t k = 0; k < dims.size(); ++k) cv[k][f] = accs[k];
+      return;
+    }
+    test_art = ctx.Stage(pca_spec(kPcaTestStage), [&] {
+      learn::PcaOptions po;
+      po.components = *std::max_element(dims.begin(), dims.end());
+      const learn::Pca pca = learn::Pca::Fit(ctr, po);
+      const FeatureMatrix ptr = pca.Transform(ctr), pte = pca.Transform(cte);
+      std::vector<double> accs;  // k-major: dims x tests
+      for (int k : dims)
+        for (double a :
+             EvalK(ptr, pte, k, frames.y_train, frames.y_test, frames.classes, keys.classifier))
+          accs.push_back(a);
+      return PackDoubles(accs);
+    });
   });
   const std::vector<double> test_acc = UnpackDoubles(test_art.data, dims.size() * nt);
   std::vector<PcaResult> out;

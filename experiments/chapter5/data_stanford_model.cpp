@@ -37,6 +37,7 @@
 #include "core/util/fs.h"
 #include "core/util/parallel.h"
 #include "experiments/harness/experiment.h"
+#include "experiments/harness/text.h"
 
 namespace hribench::exp {
 namespace {
@@ -52,23 +53,7 @@ struct ModelArgs {
 };
 
 double PositiveNumber(const std::string& key, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !(v > 0) || !std::isfinite(v))
-    throw ConfigError(
-        StrCat("data stanford-model: ", key, "='", text, "': expected a positive number"));
-  return v;
-}
-
-std::vector<std::string> SplitCommas(const std::string& s) {
-  std::vector<std::string> out;
-  size_t i = 0;
-  while (i <= s.size()) {
-    const size_t j = std::min(s.find(',', i), s.size());
-    if (j > i) out.push_back(s.substr(i, j - i));
-    i = j + 1;
-  }
-  return out;
+  return NumberArg("data stanford-model", key, text, /*positive=*/true);
 }
 
 ModelArgs ParseArgs(const DataCommandArgs& args) {
@@ -81,7 +66,7 @@ ModelArgs ParseArgs(const DataCommandArgs& args) {
     if (key.empty()) {
       positional.push_back(s);
     } else if (key == "holdout") {
-      a.holdout = SplitCommas(value);
+      a.holdout = SplitNonEmpty(value, ',');
     } else if (key == "spacing_mr") {
       a.spacing_mr = PositiveNumber(key, value);
     } else if (key == "normals_radius_mr") {

@@ -10,16 +10,13 @@
 #include "core/people/mot_challenge.h"
 #include "core/util/error.h"
 #include "experiments/harness/experiment.h"
+#include "experiments/harness/text.h"
 
 namespace hribench::exp {
 namespace {
 
 double Number(const std::string& key, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size())
-    throw ConfigError(StrCat("data mot-score: ", key, "='", text, "': expected a number"));
-  return v;
+  return NumberArg("data mot-score", key, text);
 }
 
 int RunMotScore(const DataCommandArgs& args) {

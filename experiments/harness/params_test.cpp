@@ -5,6 +5,7 @@
 #include <catch.hpp>
 
 #include "core/util/error.h"
+#include "experiments/harness/text.h"
 
 using namespace hribench;
 using namespace hribench::exp;
@@ -276,4 +277,25 @@ TEST_CASE("Custom binds a spec as given and checks values and its default agains
   be.Custom(e, [](const Value&) {});
   CHECK_THROWS_WITH(be.Apply({{e.key, Value("x")}}),
                     "dataset.layout.mode: expected one of hribench, patterns; got 'x'");
+}
+
+TEST_CASE("Data-command arguments: comma lists and numbers, errors naming command and key") {
+  CHECK(SplitNonEmpty("a,,b,", ',') == std::vector<std::string>{"a", "b"});
+  CHECK(SplitNonEmpty("", ',').empty());
+  CHECK(SplitNonEmpty("one", ',') == std::vector<std::string>{"one"});
+  CHECK(NumberArg("data x", "k", "-2.5") == -2.5);
+  CHECK(NumberArg("data x", "k", "3", true) == 3.0);
+  auto message = [](const std::string& text, bool positive) {
+    try {
+      NumberArg("data stanford-model", "spacing_mr", text, positive);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK(message("1x", false) == "data stanford-model: spacing_mr='1x': expected a number");
+  CHECK(message("", false) == "data stanford-model: spacing_mr='': expected a number");
+  CHECK(message("inf", false) == "data stanford-model: spacing_mr='inf': expected a number");
+  CHECK(message("0", true) == "data stanford-model: spacing_mr='0': expected a positive number");
+  CHECK(message("-1", true) == "data stanford-model: spacing_mr='-1': expected a positive number");
 }

@@ -3,7 +3,10 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
+
+#include "core/util/error.h"
 
 namespace hribench::exp {
 
@@ -36,6 +39,28 @@ std::string FormatDuration(double s) {
     std::snprintf(buf, sizeof(buf), "%02ld:%02ld", t / 60, t % 60);
   }
   return buf;
+}
+
+std::vector<std::string> SplitNonEmpty(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  size_t i = 0;
+  while (i <= s.size()) {
+    const size_t j = std::min(s.find(sep, i), s.size());
+    if (j > i) out.push_back(s.substr(i, j - i));
+    i = j + 1;
+  }
+  return out;
+}
+
+double NumberArg(const std::string& command, const std::string& key, const std::string& text,
+                 bool positive) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) ||
+      (positive && !(v > 0)))
+    throw ConfigError(StrCat(command, ": ", key, "='", text, "': expected a ",
+                             positive ? "positive number" : "number"));
+  return v;
 }
 
 std::string Trim(std::string s) {

@@ -27,6 +27,13 @@ std::string FormatDuration(double seconds);
 
 std::string Trim(std::string s);
 std::string Join(const std::vector<std::string>& v, const std::string& sep);
+// The non-empty pieces of `s` between separators ("a,,b," -> {"a", "b"}).
+std::vector<std::string> SplitNonEmpty(const std::string& s, char sep);
+
+// A `key=value` argument of a data command as a finite number (`positive`: also > 0). Throws
+// ConfigError "COMMAND: KEY='TEXT': expected a number" (or "a positive number").
+double NumberArg(const std::string& command, const std::string& key, const std::string& text,
+                 bool positive = false);
 
 // {key: canonical value text}: how parameters appear in result records and manifests.
 nlohmann::json ParamsJson(const ParamMap& m);
