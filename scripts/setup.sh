@@ -14,6 +14,7 @@ PACKAGES=(
   nlohmann-json3-dev zlib1g-dev libpng-dev libjpeg-dev libssl-dev
   clang libclang-rt-14-dev clang-format ccache
   sctk libpocketsphinx-dev pocketsphinx-en-us espeak-ng flite festival festvox-kallpc16k festvox-us-slt-hts
+  wordnet-dev wordnet-base
   # Only for the browser check of the reports (browser_check_test, `hribench report --check`,
   # make screenshots): headless Chromium and the font the reports and plots use.
   chromium fonts-dejavu-core

@@ -18,8 +18,9 @@ struct SvmOptions {
   double epsilon = 1e-3;
   // libsvm kernel cache per binary problem, MB (libsvm -m); 0 = room for the whole Q matrix of
   // the problem (n^2 floats, at least libsvm's 100 MB default), so that no kernel row is computed
-  // twice. The cache size changes libsvm's speed, never its result; with the whole matrix the
-  // one-vs-all training of a full-profile fold is 1.4-1.9x faster (`hribench bench svm`).
+  // twice. The cache size changes libsvm's speed, never its result. Measured (`hribench bench
+  // svm`, 9 classes, n = 6,400, 3,889 SVs): 0.88 s with 100 MB, 0.92 s with the whole Q: on that
+  // problem no row is evicted; the whole-Q cache only removes the recomputation when one is.
   double cache_mb = 0.0;
   // libsvm shrinking heuristic (libsvm -h).
   bool shrinking = true;

@@ -1,6 +1,7 @@
 # core/speech: Chapter 6 - HuRIC corpus reader, command frames (CFR), WER/SER alignment, AcC/AgC
 # scoring, the URSUS-style rule parser and its verb-lexicon floor, audio (WAV, resampling, noise),
-# the ARPA trigram writer and the pocketsphinx adapter (the only file including pocketsphinx).
+# the ARPA trigram writer, the pocketsphinx adapter (the only file including pocketsphinx) and
+# WordNet 3.0 (wordnet.cpp, the only file including wn.h; Debian wordnet-dev + wordnet-base).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POCKETSPHINX REQUIRED pocketsphinx)
 hribench_module(speech DEPS hribench_core_util)
@@ -14,3 +15,5 @@ foreach(d ${POCKETSPHINX_INCLUDE_DIRS})
 endforeach()
 target_include_directories(hribench_core_speech SYSTEM PRIVATE ${ps_includes})
 target_link_libraries(hribench_core_speech PRIVATE ${POCKETSPHINX_LINK_LIBRARIES})
+find_library(WORDNET_LIBRARY NAMES wordnet REQUIRED)
+target_link_libraries(hribench_core_speech PRIVATE ${WORDNET_LIBRARY})

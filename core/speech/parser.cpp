@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/speech/wordnet.h"
 #include "core/util/error.h"
 
 namespace hribench::speech {
@@ -117,6 +118,16 @@ UrsusModel::WordInfo UrsusParser::Tag(const std::string& w) const {
     return w.size() > n + 1 && w.compare(w.size() - n, n, s) == 0;
   };
   if (auto cc = ClosedClass().find(w); cc != ClosedClass().end()) return {cc->second, w};
+  if (o_.wordnet) {
+    const WordNet::Forms f = WordNet::Get().Lookup(w);
+    // A verb that reaches an action of the lexicon through its synonyms is read as that verb
+    // ("fetch", also a noun in WordNet); otherwise noun first.
+    if (!f.verb.empty() && VerbCounts(f.verb) != nullptr) return {"VB", f.verb};
+    if (!f.noun.empty()) return {f.noun == w ? "NN" : "NNS", f.noun};
+    if (!f.verb.empty()) return {f.verb == w ? "VB" : ends("ing") ? "VBG" : "VBD", f.verb};
+    if (!f.adj.empty()) return {"JJ", f.adj};
+    if (!f.adv.empty()) return {"RB", f.adv};
+  }
   if (ends("ing")) return {"VBG", w};
   if (ends("ly")) return {"RB", w};
   return {"NN", w};
@@ -168,6 +179,7 @@ std::vector<Chunk> UrsusParser::ChunkClause(const std::vector<std::string>& word
 
 void UrsusParser::Train(const std::vector<HuricCommand>& commands) {
   m_ = UrsusModel();
+  synonyms_ = std::make_shared<SynonymCache>();  // they depend on the lexicon
   std::map<std::string, std::map<std::string, int>> pos, lemma;
   for (const auto& c : commands) {
     ++m_.training_commands;
@@ -228,15 +240,35 @@ void UrsusParser::Train(const std::vector<HuricCommand>& commands) {
   }
 }
 
+const std::map<std::string, double>* UrsusParser::VerbCounts(const std::string& lemma) const {
+  if (auto it = m_.verb_actions.find(lemma); it != m_.verb_actions.end()) return &it->second;
+  if (!o_.wordnet || lemma.empty()) return nullptr;
+  std::lock_guard<std::mutex> lock(synonyms_->mu);
+  auto [it, fresh] = synonyms_->counts.try_emplace(lemma);
+  if (fresh) {
+    // Only a word WordNet knows as a verb (its base form is the lemma here) has verb synonyms.
+    const WordNet::Forms f = WordNet::Get().Lookup(lemma);
+    if (!f.verb.empty())
+      for (const std::string& syn : WordNet::Get().VerbSynonyms(f.verb)) {
+        auto known = m_.verb_actions.find(syn);
+        if (known == m_.verb_actions.end()) continue;
+        double total = 0;
+        for (const auto& [a, n] : known->second) total += n;
+        for (const auto& [a, n] : known->second) it->second[a] += n / total;
+      }
+  }
+  return it->second.empty() ? nullptr : &it->second;
+}
+
 std::vector<int> UrsusParser::Predicates(const std::vector<std::string>& words,
                                          const std::vector<std::string>& tags,
                                          const std::vector<std::string>& lemmas) const {
   std::vector<int> out;
   for (size_t i = 0; i < words.size(); ++i) {
-    auto it = m_.verb_actions.find(lemmas[i]);
-    if (it == m_.verb_actions.end()) continue;
+    const std::map<std::string, double>* counts = VerbCounts(lemmas[i]);
+    if (counts == nullptr) continue;
     double kept = 0, other = 0;
-    for (const auto& [a, n] : it->second) (a.empty() ? other : kept) += n;
+    for (const auto& [a, n] : *counts) (a.empty() ? other : kept) += n;
     if (kept <= other) continue;
     const bool clause_start = i == 0 || IsClauseLink(words[i - 1]);
     if (tags[i].rfind("VB", 0) == 0 || clause_start) out.push_back(static_cast<int>(i));
@@ -382,7 +414,7 @@ Cfr UrsusParser::Parse(const std::vector<std::string>& words) const {
     const int limit = k + 1 < preds.size() ? preds[k + 1] : static_cast<int>(words.size());
     const std::vector<Chunk> chunks =
         ChunkClause(words, tags, p + 1, ClauseEnd(words, tags, p + 1, limit));
-    const auto& counts = m_.verb_actions.at(lemmas[p]);
+    const auto& counts = *VerbCounts(lemmas[p]);
     CommandFrame best;
     double best_score = -1e300;
     for (const std::string& a : ThesisActions()) {

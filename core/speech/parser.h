@@ -5,11 +5,17 @@
 // interpretable); (2) rules map each labelled role to a frame argument. SENNA is not packaged, so
 // the roles come from a shallow chunker instead; the rules are:
 //   1. POS and lemma of each word from a lexicon estimated on training commands (most frequent
-//      tag and lemma of the word; unknown words get a suffix guess: -ing VBG, -ly RB, else NN).
+//      tag and lemma of the word). A word the lexicon lacks gets its tag and base form from
+//      WordNet 3.0 (core/speech/wordnet.h): a verb when its WordNet synonyms reach an action of
+//      the lexicon (rule 2), else noun before verb before adjective before adverb, as most
+//      unseen words of a command are object names; else a suffix guess: -ing VBG, -ly RB, else
+//      NN.
 //   2. Predicates: words whose lemma the verb lexicon maps to an FBM3 action more often than to
 //      "no FBM3 frame", tagged as a verb or starting a clause (sentence start, after and/then/
 //      please/","). Each predicate opens a clause that runs to the next predicate, so "take the
-//      box and bring it to the bedroom" is TAKING(...) # BRINGING(...).
+//      box and bring it to the bedroom" is TAKING(...) # BRINGING(...). A verb the lexicon lacks
+//      takes the pooled action counts of its WordNet synonyms that the lexicon has, each
+//      synonym's counts normalised to one ("fetch" -> bring, get: BRINGING, TAKING).
 //   3. Chunks: the clause after its verb is cut before every preposition/particle (IN, TO, RP),
 //      adverb (RB) and before a determiner, adjective or pronoun that follows a noun or pronoun
 //      ("bring | me | the cup | to the kitchen"). A chunk's cue is its first word when that is a
@@ -34,6 +40,8 @@
 #pragma once
 
 #include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -53,6 +61,8 @@ struct UrsusOptions {
   // grab, remove; put, drop; bring), each counted once for its action, so the lexicon is not
   // empty on any training set.
   bool thesis_seed_verbs = true;
+  // WordNet fallbacks of rules 1 and 2 (tags of unseen words, actions of unseen verbs).
+  bool wordnet = true;
   std::string Check() const;  // "" when valid, else what is wrong
 };
 
@@ -94,6 +104,9 @@ class UrsusParser {
                                  const std::vector<std::string>& tags, int begin, int end) const;
 
  private:
+  // The action counts of a verb lemma (rule 2): the lexicon's, else (wordnet) the pooled,
+  // normalised counts of its WordNet synonyms in the lexicon; nullptr when neither has any.
+  const std::map<std::string, double>* VerbCounts(const std::string& lemma) const;
   std::vector<int> Predicates(const std::vector<std::string>& words,
                               const std::vector<std::string>& tags,
                               const std::vector<std::string>& lemmas) const;
@@ -118,6 +131,12 @@ class UrsusParser {
 
   UrsusOptions o_;
   UrsusModel m_;
+  // VerbCounts' synonym results per lemma (an empty map: none), filled on first use.
+  struct SynonymCache {
+    std::mutex mu;
+    std::map<std::string, std::map<std::string, double>> counts;
+  };
+  std::shared_ptr<SynonymCache> synonyms_ = std::make_shared<SynonymCache>();
 };
 
 class VerbFloor {

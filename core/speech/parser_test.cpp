@@ -1,9 +1,11 @@
 #include "core/speech/parser.h"
 
+#include <algorithm>
 #include <catch.hpp>
 #include <sstream>
 
 #include "core/speech/nlu_score.h"
+#include "core/speech/wordnet.h"
 #include "core/util/error.h"
 
 using namespace hribench;
@@ -107,4 +109,44 @@ TEST_CASE("parser: training twice gives the same parses") {
   b.Train(AllBut("Simpleset"));
   for (const auto& c : ReadHuricSubset(kRoot, "Simpleset"))
     CHECK(FormatCfr(a.Parse(c.Words())) == FormatCfr(b.Parse(c.Words())));
+}
+
+TEST_CASE("wordnet: base forms per part of speech and verb synonyms") {
+  const WordNet& wn = WordNet::Get();
+  CHECK(wn.Lookup("fetched").verb == "fetch");
+  CHECK(wn.Lookup("cups").noun == "cup");
+  CHECK(wn.Lookup("cups").adj.empty());
+  CHECK(wn.Lookup("quickly").adv == "quickly");
+  CHECK_FALSE(wn.Lookup("xqzzt").any());
+  CHECK_FALSE(wn.Lookup("two words").any());
+  const std::vector<std::string> travel = wn.VerbSynonyms("travel");
+  CHECK(std::find(travel.begin(), travel.end(), "go") != travel.end());
+  CHECK(std::find(travel.begin(), travel.end(), "travel") == travel.end());
+  CHECK(std::is_sorted(travel.begin(), travel.end()));
+  const std::vector<std::string> seek = wn.VerbSynonyms("seek");
+  CHECK(std::find(seek.begin(), seek.end(), "search") != seek.end());
+  CHECK(wn.VerbSynonyms("xqzzt").empty());
+}
+
+TEST_CASE("parser: verbs the lexicon lacks reach an action through WordNet synonyms") {
+  const auto train = AllBut("Robocup");
+  UrsusOptions no_wordnet;
+  no_wordnet.wordnet = false;
+  UrsusParser with, without(no_wordnet);
+  with.Train(train);
+  without.Train(train);
+  for (const char* verb : {"travel", "seek"}) REQUIRE(with.model().verb_actions.count(verb) == 0);
+  const Cfr travel = with.Parse(Words("travel to the kitchen"));
+  REQUIRE(travel.size() == 1);
+  CHECK(travel[0].action == "MOTION");
+  CHECK(without.Parse(Words("travel to the kitchen")).empty());
+  const Cfr seek = with.Parse(Words("seek the keys in the bedroom"));
+  REQUIRE(seek.size() == 1);
+  CHECK(seek[0].action == "SEARCHING");
+  CHECK(without.Parse(Words("seek the keys in the bedroom")).empty());
+  // Unseen words are tagged from WordNet (a noun, a verb's base form), not by suffix.
+  CHECK(with.Tag("tumblers").pos == "NNS");
+  CHECK(with.Tag("tumblers").lemma == "tumbler");
+  CHECK(without.Tag("tumblers").pos == "NN");
+  CHECK(with.Tag("xqzzting").pos == "VBG");  // not in WordNet: the suffix guess
 }

@@ -44,6 +44,9 @@ void BindChapter6Options(ParamBinder& b, Chapter6Options* o) {
          "choose the action of an ambiguous verb from its arguments (rule 4)");
   b.Bool("params.ursus.thesis_seed_verbs", &o->ursus.thesis_seed_verbs,
          "add the verbs of the thesis's 6.1 examples to the verb lexicon");
+  b.Bool("params.ursus.wordnet", &o->ursus.wordnet,
+         "WordNet 3.0 fallbacks: tags of words the training lexicon lacks, actions of unseen verbs "
+         "through their WordNet synonyms");
   b.Int("params.code_version", &o->code_version, 1, 1000000,
         "part of every job's hash: bumped when the reader, parser or scoring change their "
         "output, so cached job results are recomputed");
