@@ -4,8 +4,9 @@
 #   hribench run configs/chapter3-full.yaml
 # Memory: the 42 descriptors' chi2 matrices are streamed (one descriptor at a time, 386 MB as
 # float each); the ch3_dist stage cache holds all of them on disk (16 GB; 19 GB cache in all).
-# Measured on 2 cores: 1 h 46 min in four resumed segments (~1 h 35 min uninterrupted), peak RSS
-# 3.86 GB; per-stage costs in docs/chapter3.md. Follow it: tail -f results/runs/chapter3-full/latest/logs/*.log
+# Measured 2026-12-24 on the idle 2 cores, one uninterrupted run: 43 min (55 min for `make
+# reproduce-chapter3 PROFILE=full` with the data generation), peak RSS 4.8 GB; per-stage costs in
+# docs/chapter3.md. Follow it: tail -f results/runs/chapter3-full/latest/logs/*.log
 experiment: chapter3
 dataset:
   root: data/imageclef2012-synth-full

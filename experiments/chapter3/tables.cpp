@@ -583,10 +583,22 @@ AggregateOutput BuildChapter3Output(const Chapter3Result& r,
   out.findings.push_back(SelectionOnThesisFinding(selection));
   out.findings.push_back(StrCat("Selection kept ", r.selected.size(), " of ", r.descriptors.size(),
                                 " descriptors (thesis: 11 of 42: 4 visual, 7 depth)."));
-  if (!r.classifier.empty())
+  if (!r.classifier.empty()) {
+    std::string why;
+    if (r.classifier.rfind("libsvm", 0) == 0)
+      why =
+          " libsvm, not the OISVM, is the default because at the thesis's eta = 0.1 the OISVM is "
+          "not sparse here and is less accurate: it keeps 82 of 82 training frames as basis on the "
+          "small profile and 690 of 713 on the default one, and its CV accuracy over the 42 "
+          "descriptors is a little lower (small profile: mean 59.0% vs 60.0%, best 76.8% vs 79.6%; "
+          "test1 best 89.7% for both). Those figures were measured on 2026-12-15 with "
+          "params.classifier=oisvm and oisvm_online and are not recomputed by this run (docs/"
+          "chapter3.md, eta sweep).";
     out.findings.push_back(StrCat("Classifier: ", r.classifier,
                                   "; the thesis used OISVMs (3.1). In Tables 3.1 and 3.2 the "
-                                  "\"support vectors\" are the OISVM's basis when it is used."));
+                                  "\"support vectors\" are the OISVM's basis when it is used.",
+                                  why));
+  }
   out.findings.push_back(StrCat(static_cast<int>(r.train_frames), " training frames, ",
                                 static_cast<int>(r.test_frames), " test frames; job time ",
                                 r.timing_s.total, " s."));

@@ -3,9 +3,11 @@
 // --jobs 1 and --jobs 2 and across a rerun from the cache, the parser beats the floor, and bad
 // configs are rejected naming the field.
 #include <catch.hpp>
+#include <cmath>
 #include <sstream>
 
 #include "core/util/fs.h"
+#include "experiments/chapter6/figures.h"
 #include "tests/test_util.h"
 
 using namespace hribench;
@@ -142,4 +144,45 @@ TEST_CASE("chapter6 end to end through synthetic speech and pocketsphinx") {
       testing::RunHribench("run " + d.path + "/c6.yaml dataset.voice=flite:kal --quiet --out " +
                            d.path + "/r3 --cache " + d.path + "/c3");
   CHECK(e.code == 1);
+}
+
+TEST_CASE("Spearman's rho: a published example, ties at mean ranks, degenerate inputs") {
+  using hribench::exp::ch6::Spearman;
+  // Wikipedia's worked example (IQ against hours of television a week): rho = -29/165.
+  const std::vector<double> iq = {106, 86, 100, 101, 99, 103, 97, 113, 112, 110};
+  const std::vector<double> tv = {7, 0, 27, 50, 28, 29, 20, 12, 6, 17};
+  CHECK(Spearman(iq, tv) == Approx(-29.0 / 165.0).epsilon(1e-12));
+  CHECK(Spearman(tv, iq) == Approx(-29.0 / 165.0).epsilon(1e-12));
+  // Ties share their mean rank: ranks {1, 2.5, 2.5, 4} against {1, 2, 3, 4}.
+  CHECK(Spearman({1, 2, 2, 3}, {1, 2, 3, 4}) == Approx(4.5 / std::sqrt(4.5 * 5.0)));
+  // Monotone but not linear: 1; reversed: -1; a constant or one point: 0.
+  CHECK(Spearman({1, 2, 3, 4}, {1, 8, 27, 1000}) == Approx(1.0));
+  CHECK(Spearman({1, 2, 3, 4}, {9, 7, 5, -100}) == Approx(-1.0));
+  CHECK(Spearman({1, 2, 3}, {5, 5, 5}) == 0.0);
+  CHECK(Spearman({1}, {2}) == 0.0);
+}
+
+TEST_CASE("chapter6: a sweep over a parser option gives one Table 6.3 row per setting") {
+  testing::TempDir d("hribench-chapter6-variant-test");
+  const std::string src = HRIBENCH_SOURCE_DIR;
+  WriteFileAtomic(d.path + "/c6.yaml",
+                  "experiment: chapter6\n"
+                  "dataset:\n  root: " +
+                      src +
+                      "/third_party/huric/en\n  corpus: RC\n"
+                      "params:\n  timing_repeats: 1\n  nlu: ursus\n"
+                      "outputs:\n  plots: false\n  report: false\n");
+  auto a = testing::RunHribench("run " + d.path + "/c6.yaml params.ursus.wordnet=true,false " +
+                                "--jobs 2 --quiet --cache " + d.path + "/c --out " + d.path + "/r");
+  INFO(a.out);
+  REQUIRE(a.code == 0);
+  const std::string t63 = ReadFile(d.path + "/r/tables/table_6_3_nlu_acc_agc.csv");
+  INFO(t63);
+  const auto with = CsvRow(t63, "Gold,URSUS-style rules (ours),");
+  const auto without = CsvRow(t63, "Gold,URSUS-style rules (ours) [wordnet=false],");
+  REQUIRE(with.size() == 8);
+  REQUIRE(without.size() == 8);
+  // RC AcC and AgC, measured: 96.2 / 80.8 with WordNet, 95.7 / 79.3 without.
+  CHECK(std::stod(with[2]) > std::stod(without[2]));
+  CHECK(std::stod(with[3]) > std::stod(without[3]));
 }
