@@ -37,7 +37,6 @@ WordNet::WordNet() {
   if (wninit() != 0)
     throw Error(StrCat("WordNet: cannot open the database in ", Folder(),
                        " (Debian package wordnet-base; or set WNSEARCHDIR)"));
-  describe_ = StrCat("WordNet 3.0, ", Folder());
 }
 
 const WordNet& WordNet::Get() {

@@ -31,12 +31,8 @@ class WordNet {
   // of the verb `verb` (a base form), all senses.
   std::vector<std::string> VerbSynonyms(const std::string& verb) const;
 
-  // Where the database was opened, for reports: "WordNet 3.0, /usr/share/wordnet".
-  const std::string& Describe() const { return describe_; }
-
  private:
   WordNet();
-  std::string describe_;
 };
 
 }  // namespace hribench::speech

@@ -1,5 +1,5 @@
 // SHA-256 for content addressing (stage keys, artifact contents, job hashes). OpenSSL's libcrypto
-// computes it (SHA-NI where the CPU has it: ~1.6 GB/s here, against 166 MB/s for the portable
+// computes it (SHA-NI where the CPU has it: 1.9 GB/s here, against 317 MB/s idle for the portable
 // implementation this replaced; every cache read of a 386 MB full-profile distance matrix is
 // hashed, see docs/chapter3.md).
 #pragma once

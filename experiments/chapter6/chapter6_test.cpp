@@ -32,19 +32,21 @@ std::vector<std::string> CsvRow(const std::string& csv, const std::string& prefi
   }
   return {};
 }
+// A chapter6 config on the vendored HuRIC corpus, gold transcriptions, no plots or report;
+// `dataset` and `params` add lines to those sections (`params` may also open a `sweep:`).
+void WriteGoldConfig(const std::string& path, const std::string& dataset,
+                     const std::string& params) {
+  WriteFileAtomic(
+      path, "experiment: chapter6\ndataset:\n  root: " + std::string(HRIBENCH_SOURCE_DIR) +
+                "/third_party/huric/en\n" + dataset + "params:\n  timing_repeats: 1\n" + params +
+                "outputs:\n  plots: false\n  report: false\n");
+}
 }  // namespace
 
 TEST_CASE("chapter6 end to end on gold transcriptions") {
   testing::TempDir d("hribench-chapter6-test");
-  const std::string src = HRIBENCH_SOURCE_DIR;
-  WriteFileAtomic(d.path + "/c6.yaml",
-                  "experiment: chapter6\n"
-                  "dataset:\n  root: " +
-                      src +
-                      "/third_party/huric/en\n"
-                      "params:\n  timing_repeats: 1\n"
-                      "sweep:\n  dataset.corpus: [RC, S4R]\n  params.nlu: [ursus, floor]\n"
-                      "outputs:\n  plots: false\n  report: false\n");
+  WriteGoldConfig(d.path + "/c6.yaml", "",
+                  "sweep:\n  dataset.corpus: [RC, S4R]\n  params.nlu: [ursus, floor]\n");
   auto a = testing::RunHribench("run " + d.path + "/c6.yaml --jobs 1 --quiet --cache " + d.path +
                                 "/c1 --out " + d.path + "/r1");
   INFO(a.out);
@@ -164,14 +166,7 @@ TEST_CASE("Spearman's rho: a published example, ties at mean ranks, degenerate i
 
 TEST_CASE("chapter6: a sweep over a parser option gives one Table 6.3 row per setting") {
   testing::TempDir d("hribench-chapter6-variant-test");
-  const std::string src = HRIBENCH_SOURCE_DIR;
-  WriteFileAtomic(d.path + "/c6.yaml",
-                  "experiment: chapter6\n"
-                  "dataset:\n  root: " +
-                      src +
-                      "/third_party/huric/en\n  corpus: RC\n"
-                      "params:\n  timing_repeats: 1\n  nlu: ursus\n"
-                      "outputs:\n  plots: false\n  report: false\n");
+  WriteGoldConfig(d.path + "/c6.yaml", "  corpus: RC\n", "  nlu: ursus\n");
   auto a = testing::RunHribench("run " + d.path + "/c6.yaml params.ursus.wordnet=true,false " +
                                 "--jobs 2 --quiet --cache " + d.path + "/c --out " + d.path + "/r");
   INFO(a.out);

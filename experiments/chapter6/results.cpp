@@ -1,6 +1,7 @@
 #include "experiments/chapter6/results.h"
 
 #include "core/util/error.h"
+#include "experiments/harness/text.h"
 
 namespace hribench::exp::ch6 {
 
@@ -32,10 +33,7 @@ std::string UrsusVariant(const speech::UrsusOptions& u) {
   if (u.thesis_seed_verbs != d.thesis_seed_verbs)
     parts.push_back(StrCat("thesis_seed_verbs=", u.thesis_seed_verbs ? "true" : "false"));
   if (u.wordnet != d.wordnet) parts.push_back(StrCat("wordnet=", u.wordnet ? "true" : "false"));
-  if (parts.empty()) return "";
-  std::string out = " [";
-  for (size_t i = 0; i < parts.size(); ++i) out += (i ? ", " : "") + parts[i];
-  return out + "]";
+  return parts.empty() ? "" : " [" + Join(parts, ", ") + "]";
 }
 }  // namespace
 
