@@ -222,6 +222,23 @@ CloudReadResult ReadPcd(const std::string& path) {
     throw Error(StrCat(path, ": PCL could not parse the PCD data (DATA ", h.data, ", byte ",
                        h.data_offset, " onwards)"));
   }
+  // PCL's own header parse can disagree with ours (a fuzzed header with a NUL in SIZE): check the
+  // blob it built before copying points out of it.
+  for (const auto& f : blob.fields) {
+    const size_t bytes_per =
+        f.datatype == pcl::PCLPointField::FLOAT64                                               ? 8
+        : (f.datatype == pcl::PCLPointField::INT8 || f.datatype == pcl::PCLPointField::UINT8)   ? 1
+        : (f.datatype == pcl::PCLPointField::INT16 || f.datatype == pcl::PCLPointField::UINT16) ? 2
+                                                                                                : 4;
+    if (static_cast<size_t>(f.offset) + bytes_per * std::max<uint32_t>(f.count, 1) >
+        blob.point_step)
+      throw Error(StrCat(path, ": header: field ", f.name, " does not fit in a point of ",
+                         blob.point_step, " bytes"));
+  }
+  if (static_cast<size_t>(blob.width) * blob.height * blob.point_step > blob.data.size())
+    throw Error(StrCat(path, ": PCD data: ", blob.data.size(), " bytes for ",
+                       static_cast<size_t>(blob.width) * blob.height, " points of ",
+                       blob.point_step, " bytes"));
   CloudReadResult out;
   out.format = "pcd-" + h.data;
   // VIEWPOINT tx ty tz qw qx qy qz: the sensor's pose in the cloud's frame (PCL's sensor_origin_).
