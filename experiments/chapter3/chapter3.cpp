@@ -5,7 +5,8 @@
 //  1. dense SIFT of every visual and depth frame (core/image/dsift.h) -> visual words for each
 //     dictionary |D| (k-means on descriptors sampled from the training frames); stages "ch3_dict"
 //     (one per |D| and image type) and "ch3_words" (per frame and image type) are cached;
-//  2. the 21 spatial-pyramid descriptors per image type (|D| x L x S, only level-L grids, Eq. 3.3);
+//  2. the 21 spatial-pyramid descriptors per image type (|D| x L x S, only level-L grids, Eq. 3.3),
+//     cached per descriptor (stage "ch3_hist": a resumed run does not read the words);
 //  3. chi2 distance matrices per descriptor (stage "ch3_dist": training x training and
 //     test x training, float), exp-chi2 kernel with A = mean training chi2. Streamed: one
 //     descriptor's matrices at a time (steps 4 and 6 read them from the stage), so memory does not
@@ -55,6 +56,7 @@
 #include "experiments/chapter3/words.h"
 #include "experiments/harness/experiment.h"
 #include "experiments/harness/home.h"
+#include "experiments/harness/text.h"
 
 namespace hribench::exp {
 namespace {
@@ -148,10 +150,32 @@ AggregateOutput Chapter3Experiment::Aggregate(const std::vector<JobOutcome>& job
   AggregateOutput out =
       ch3::BuildChapter3Output(ch3::Chapter3ResultFromJson(job->result), o.selection);
   AddChapter3Figures(&out, ReferenceDir());  // Figs 3.7, 3.8 and their claims, from the tables
-  if (jobs.size() > 1)
-    out.findings.insert(out.findings.begin(), StrCat("chapter3: the sweep has ", jobs.size(),
-                                                     " jobs; tables show the first finished one (",
-                                                     job->hash.substr(0, 12), ")."));
+  if (jobs.size() > 1) {
+    out.findings.insert(out.findings.begin(),
+                        StrCat("chapter3: the sweep has ", jobs.size(),
+                               " jobs; table_3_sweep has one row per finished job, the other "
+                               "tables show the first finished one (",
+                               job->hash.substr(0, 12), ")."));
+    // The keys whose values differ between jobs name each row.
+    std::vector<std::string> swept;
+    for (const auto& [key, value] : jobs.front().params)
+      for (const auto& j : jobs) {
+        const auto it = j.params.find(key);
+        if (it == j.params.end() || !(it->second == value)) {
+          swept.push_back(key);
+          break;
+        }
+      }
+    std::vector<ch3::SweepJob> rows;
+    for (const auto& j : jobs) {
+      if (!j.ok) continue;
+      rows.push_back({SweptText(j.params, swept), ch3::Chapter3ResultFromJson(j.result)});
+      out.findings.push_back(StrCat("Sweep job ", rows.back().swept, ": ",
+                                    static_cast<int64_t>(rows.back().result.timing_s.total),
+                                    " s."));
+    }
+    out.tables.push_back(ch3::SweepTable(rows));
+  }
   return out;
 }
 

@@ -123,6 +123,9 @@ TEST_CASE("chapter3 end to end on a tiny generated sequence set") {
   for (const auto& st : prov["job_times"][0]["stages"])
     if (st["reused"].get<bool>()) ++reused[st["name"].get<std::string>()];
   CHECK(reused["ch3_single"] == 28);  // 2 image types x 2 dictionaries x 7 pyramids
+  // The histograms come from their own stages: no word stage is read on resume.
+  CHECK(reused["ch3_hist"] == 28);
+  CHECK(reused["ch3_words"] == 0);
   CHECK(reused["ch3_dlc"] >= 1);
   CHECK(reused["ch3_pca_fold"] == 4);
   CHECK(reused["ch3_pca_test"] == 1);

@@ -9,6 +9,7 @@
 #include "core/util/error.h"
 #include "core/util/rng.h"
 #include "experiments/chapter3/options.h"
+#include "experiments/chapter3/tables.h"
 
 using namespace hribench;
 using namespace hribench::exp;
@@ -185,4 +186,38 @@ TEST_CASE("Chapter3Result: a record missing a key is an error, not a default") {
   json j = ToJson(Example());
   j["descriptors"][0].erase("cv_mean");
   CHECK_THROWS(Chapter3ResultFromJson(j));
+}
+
+TEST_CASE("SweepTable: one row per job, maxima over descriptors and pairs, basis when online") {
+  Chapter3Result a = Example();
+  a.descriptors[1].name = "depth |D|=20 L=1 S=X";
+  a.descriptors[1].cv_mean = 70.5;
+  a.descriptors[1].test[1].accuracy = 80.25;
+  Chapter3Result b = Example();
+  b.classifier = "online OISVM (eta 0.5, C 10)";
+  ContinualResult c;
+  c.descriptor = b.descriptors[0].name;
+  c.steps.push_back({"training1", 5, 4, 4, 0, 0, 0, {1, 2}, {1, 2}, {1, 2}});
+  c.steps.push_back({"training2", 12, 9, 9, 0, 0, 0, {1, 2}, {1, 2}, {1, 2}});
+  b.continual = c;
+  const Table t = SweepTable({{"oisvm.eta=0.1", a}, {"oisvm.eta=0.5", b}});
+  REQUIRE(t.rows.size() == 2);
+  const auto cell = [&](size_t r, const char* col) {
+    const int i = t.ColumnIndex(col);
+    REQUIRE(i >= 0);
+    return t.Format(r, static_cast<size_t>(i));
+  };
+  CHECK(cell(0, "swept") == "oisvm.eta=0.1");
+  CHECK(cell(0, "best_descriptor") == "depth |D|=20 L=1 S=X");
+  CHECK(cell(0, "best_cv") == "70.50");
+  CHECK(cell(0, "mean_cv") == "65.88");  // (61.25 + 70.5) / 2
+  CHECK(cell(0, "best_single_test1") == "55.50");
+  CHECK(cell(0, "best_single_test2") == "80.25");
+  CHECK(cell(0, "best_dlc_test1") == "4.00");
+  CHECK(cell(0, "best_dlc_test2") == "11.00");
+  CHECK(cell(0, "selected") == "2");
+  CHECK(cell(0, "basis").empty());  // libsvm: no continual table
+  CHECK(cell(1, "best_descriptor") == "visual |D|=20 L=1 S=X");
+  CHECK(cell(1, "basis") == "9");  // after the last training sequence
+  CHECK(cell(1, "training_frames") == "12");
 }

@@ -605,4 +605,59 @@ AggregateOutput BuildChapter3Output(const Chapter3Result& r,
   return out;
 }
 
+Table SweepTable(const std::vector<SweepJob>& jobs) {
+  Table t;
+  t.name = "table_3_sweep";
+  t.title = "Sweep: every job's headline numbers (not a thesis table)";
+  t.notes =
+      "One row per finished job, in the order of the sweep. best_cv: the best single "
+      "descriptor by 10-fold CV mean; mean_cv: the mean over all descriptors; best_<test>: the "
+      "best single descriptor's and the best DLC's accuracy on that test sequence (each the "
+      "maximum over descriptors or pairs); basis: the online OISVM's basis after the last "
+      "training sequence for the best descriptor (continual table; oisvm_online only) of "
+      "training_frames. The jobs' seconds are in their findings (timings are not in tables that "
+      "must be byte-identical run to run).";
+  t.columns = {Col("swept", 0), Col("classifier", 0), Col("best_descriptor", 0),
+               Col("best_cv"), Col("mean_cv")};
+  const std::vector<std::string> tests =
+      jobs.empty() ? std::vector<std::string>{} : jobs.front().result.tests;
+  for (const auto& name : tests) {
+    t.columns.push_back(Col("best_single_" + name));
+    t.columns.push_back(Col("best_dlc_" + name));
+  }
+  for (const char* c : {"selected", "basis", "training_frames"}) t.columns.push_back(Col(c, 0));
+  for (const SweepJob& j : jobs) {
+    const Chapter3Result& r = j.result;
+    std::vector<Cell> row = {j.swept, r.classifier};
+    const DescriptorResult* best = nullptr;
+    double sum = 0;
+    for (const auto& d : r.descriptors) {
+      sum += d.cv_mean;
+      if (!best || d.cv_mean > best->cv_mean) best = &d;
+    }
+    row.push_back(best ? Cell(best->name) : Cell::Empty());
+    row.push_back(best ? Cell(best->cv_mean) : Cell::Empty());
+    row.push_back(r.descriptors.empty() ? Cell::Empty()
+                                        : Cell(sum / static_cast<double>(r.descriptors.size())));
+    for (size_t ti = 0; ti < tests.size(); ++ti) {
+      double single = -1, dlc = -1;
+      if (r.tests.size() == tests.size() && r.tests[ti] == tests[ti]) {
+        for (const auto& d : r.descriptors)
+          if (ti < d.test.size()) single = std::max(single, d.test[ti].accuracy);
+        for (const auto& c : r.combinations)
+          if (ti < c.test.size()) dlc = std::max(dlc, c.test[ti].dlc);
+      }
+      row.push_back(single < 0 ? Cell::Empty() : Cell(single));
+      row.push_back(dlc < 0 ? Cell::Empty() : Cell(dlc));
+    }
+    row.push_back(r.selected.size());
+    row.push_back(r.continual && !r.continual->steps.empty()
+                      ? Cell(r.continual->steps.back().basis)
+                      : Cell::Empty());
+    row.push_back(r.train_frames);
+    t.AddRow(row);
+  }
+  return t;
+}
+
 }  // namespace hribench::exp::ch3

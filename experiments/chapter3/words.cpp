@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
 
 #include "core/image/dsift.h"
 #include "core/image/pyramid.h"
@@ -17,6 +18,7 @@ namespace {
 const StageVersion kDictSamplesStage{"ch3_dict_samples", "1"};
 const StageVersion kDictStage{"ch3_dict", "1"};
 const StageVersion kWordsStage{"ch3_words", "1"};
+const StageVersion kHistStage{"ch3_hist", "1"};
 }  // namespace
 namespace {
 
@@ -124,25 +126,26 @@ Dictionaries BuildDictionaries(JobContext& ctx, const Chapter3Options& o, const 
   return out;
 }
 
-Histograms ComputeHistograms(JobContext& ctx, const Chapter3Options& o, const FrameSet& frames,
-                             const Dictionaries& dicts) {
-  const int threads = std::max(1, ctx.threads());
+namespace {
+
+StageSpec WordsSpec(const ParamMap& dsift_params, const FrameSet& frames, size_t i, int t,
+                    const std::string& dict_key) {
+  StageSpec spec{kWordsStage.name, dsift_params, {frames.file_hash[i][t], dict_key},
+                 kWordsStage.version};
+  spec.params["type"] = Value(kTypes[t]);
+  return spec;
+}
+
+// Every histogram of every frame from the words (stage "ch3_words", computed or read per frame
+// and image type) into h->cat.
+void HistogramsFromWords(JobContext& ctx, const Chapter3Options& o, const FrameSet& frames,
+                         const Dictionaries& dicts, const std::string dict_key[2],
+                         Histograms* h) {
   const ParamMap dsift_params = DsiftStageParams(o);
-  Histograms h;
-  h.specs = MakeDescSpecs(o);
-  const auto& specs = h.specs;
-  h.col_off.assign(specs.size() + 1, 0);
-  for (size_t s = 0; s < specs.size(); ++s) h.col_off[s + 1] = h.col_off[s] + specs[s].size();
-  h.cat.resize(static_cast<Eigen::Index>(frames.all.size()), h.col_off.back());
-  const std::string dict_key[2] = {Sha256Hex(dicts.keys[0]), Sha256Hex(dicts.keys[1])};
-  ParallelFor(frames.all.size(), threads, [&](size_t i) {
+  const auto& specs = h->specs;
+  ParallelFor(frames.all.size(), std::max(1, ctx.threads()), [&](size_t i) {
     for (int t = 0; t < 2; ++t) {
-      StageSpec spec{kWordsStage.name,
-                     dsift_params,
-                     {frames.file_hash[i][t], dict_key[t]},
-                     kWordsStage.version};
-      spec.params["type"] = Value(kTypes[t]);
-      const Artifact a = ctx.Stage(spec, [&] {
+      const Artifact a = ctx.Stage(WordsSpec(dsift_params, frames, i, t, dict_key[t]), [&] {
         const image::DenseSift ds =
             image::ComputeDenseSift(ReadGrey(*frames.all[i], t, o), o.dsift);
         FrameWords fw;
@@ -161,14 +164,74 @@ Histograms ComputeHistograms(JobContext& ctx, const Chapter3Options& o, const Fr
             image::PyramidHistogram(fw.words[Dictionaries::IndexOf(o, d.dict)], fw.x, fw.y,
                                     fw.width, fw.height, d.dict, d.pyr);
         HRIBENCH_CHECK(static_cast<Eigen::Index>(v.size()) == d.size());
-        std::memcpy(h.cat.row(static_cast<Eigen::Index>(i)).data() + h.col_off[s], v.data(),
+        std::memcpy(h->cat.row(static_cast<Eigen::Index>(i)).data() + h->col_off[s], v.data(),
                     sizeof(float) * v.size());
       }
     }
   });
+}
+
+}  // namespace
+
+Histograms ComputeHistograms(JobContext& ctx, const Chapter3Options& o, const FrameSet& frames,
+                             const Dictionaries& dicts) {
+  const ParamMap dsift_params = DsiftStageParams(o);
+  Histograms h;
+  h.specs = MakeDescSpecs(o);
+  const auto& specs = h.specs;
+  h.col_off.assign(specs.size() + 1, 0);
+  for (size_t s = 0; s < specs.size(); ++s) h.col_off[s + 1] = h.col_off[s] + specs[s].size();
+  h.cat.resize(static_cast<Eigen::Index>(frames.all.size()), h.col_off.back());
+  const std::string dict_key[2] = {Sha256Hex(dicts.keys[0]), Sha256Hex(dicts.keys[1])};
+
+  // Stage "ch3_hist": one descriptor's histograms of all frames, keyed by the keys of the word
+  // stages it is made of (in frame order). Its bytes are SerializeMatrix(Block(s)), so its
+  // content hash is the descriptor's hash that the distance and evaluation stages are keyed by.
+  // It is there for resuming: a killed full-profile run re-read 27,160 word stages (40 s) before
+  // its first new stage; with every "ch3_hist" cached, the words are not read at all.
+  std::string word_keys[2];
+  for (int t = 0; t < 2; ++t) {
+    std::string all;
+    for (size_t i = 0; i < frames.all.size(); ++i)
+      all += WordsSpec(dsift_params, frames, i, t, dict_key[t]).Key();
+    word_keys[t] = Sha256Hex(all);
+  }
+  std::vector<StageSpec> hist_specs;
+  for (const DescSpec& d : specs) {
+    StageSpec spec{kHistStage.name, dsift_params, {word_keys[d.type]}, kHistStage.version};
+    spec.params["type"] = Value(kTypes[d.type]);
+    spec.params["dict"] = Value(static_cast<int64_t>(d.dict));
+    spec.params["level"] = Value(static_cast<int64_t>(d.pyr.level));
+    spec.params["division"] = Value(d.Division());
+    hist_specs.push_back(std::move(spec));
+  }
+  const bool all_cached = std::all_of(hist_specs.begin(), hist_specs.end(),
+                                      [&](const StageSpec& s) { return ctx.Cached(s); });
+  std::once_flag words_done;  // the words are read when a histogram stage must be computed
+  auto from_words = [&] {
+    std::call_once(words_done,
+                   [&] { HistogramsFromWords(ctx, o, frames, dicts, dict_key, &h); });
+  };
+  if (!all_cached) from_words();
+  ctx.Log(StrCat("histograms of ", specs.size(), " descriptors: ",
+                 all_cached ? "read from the cache (words not read)" : "made from the words"));
   h.hash.resize(specs.size());
-  ParallelFor(specs.size(), threads,
-              [&](size_t s) { h.hash[s] = Sha256Hex(learn::SerializeMatrix(h.Block(s))); });
+  // Sequential: a stage computed here may call from_words(), whose ParallelFor uses the threads.
+  for (size_t s = 0; s < specs.size(); ++s) {
+    const Artifact a = ctx.Stage(hist_specs[s], [&] {
+      from_words();
+      return learn::SerializeMatrix(h.Block(s));
+    });
+    if (a.reused) {
+      const FeatureMatrix m = learn::DeserializeFeatureMatrix(a.data);
+      if (m.rows() != h.cat.rows() || m.cols() != specs[s].size())
+        throw Error(StrCat("stage ", kHistStage.name, " ", a.key.substr(0, 12), ": ", m.rows(),
+                           " x ", m.cols(), " histograms, expected ", h.cat.rows(), " x ",
+                           specs[s].size()));
+      h.cat.middleCols(h.col_off[s], specs[s].size()) = m;
+    }
+    h.hash[s] = a.content_hash;
+  }
   return h;
 }
 

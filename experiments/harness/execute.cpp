@@ -66,6 +66,15 @@ class LocalJobContext : public JobContext {
     *log_ << stamp << line << "\n" << std::flush;
   }
 
+  bool Cached(const StageSpec& spec) override {
+    const std::string key = spec.Key();
+    if (stages_->force) {
+      std::lock_guard<std::mutex> lock(stages_->mu);
+      if (!stages_->forced.count(key)) return false;
+    }
+    return StageCached(cache_, spec);
+  }
+
   using JobContext::Stage;
   Artifact Stage(const StageSpec& spec, const std::function<StageOutput()>& compute) override {
     if (const std::string* declared = DeclaredStageVersion(spec.name);

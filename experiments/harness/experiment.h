@@ -112,6 +112,10 @@ class JobContext {
   // Returns the artifact for `spec`, computing it with `compute` only if the cache lacks it.
   // Concurrent requests for the same key (threads or processes) compute it once.
   virtual Artifact Stage(const StageSpec& spec, const std::function<StageOutput()>& compute) = 0;
+  // True when Stage(spec, ...) would read the artifact instead of computing it (both files are
+  // present and --force does not ask for it again; the bytes are verified only when read). For
+  // a job that can skip the work behind many stages when the one built on them is cached.
+  virtual bool Cached(const StageSpec& spec) = 0;
   // The same for a stage that measures nothing.
   Artifact Stage(const StageSpec& spec, const std::function<std::string()>& compute) {
     return Stage(spec, std::function<StageOutput()>([&] { return StageOutput{compute(), {}}; }));
