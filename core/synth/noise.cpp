@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
+#include <tuple>
 #include <unordered_map>
+#include <utility>
 
 #include "core/util/error.h"
 
@@ -113,6 +116,272 @@ void DecimateMesh(Mesh* mesh, size_t max_vertices) {
     }
   }
   HRIBENCH_CHECK_MSG(false, "DecimateMesh did not converge");
+}
+
+namespace {
+
+// A face's half-edge f[k] -> f[k + 1], keyed by its undirected edge (lo < hi).
+struct HalfEdge {
+  int lo = 0, hi = 0, face = 0;
+  bool forward = true;  // traversed lo -> hi
+};
+
+// Half-edges of the non-degenerate edges, sorted by (lo, hi, face): one run per undirected edge.
+std::vector<HalfEdge> SortedHalfEdges(const std::vector<Eigen::Vector3i>& faces) {
+  std::vector<HalfEdge> he;
+  he.reserve(3 * faces.size());
+  for (size_t f = 0; f < faces.size(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = faces[f][k], b = faces[f][(k + 1) % 3];
+      if (a == b) continue;
+      he.push_back({std::min(a, b), std::max(a, b), static_cast<int>(f), a < b});
+    }
+  }
+  std::sort(he.begin(), he.end(), [](const HalfEdge& x, const HalfEdge& y) {
+    return std::tie(x.lo, x.hi, x.face, x.forward) < std::tie(y.lo, y.hi, y.face, y.forward);
+  });
+  return he;
+}
+
+// Calls fn(first, count) for each run of half-edges of one undirected edge.
+template <typename Fn>
+void ForEachEdge(const std::vector<HalfEdge>& he, Fn fn) {
+  for (size_t i = 0; i < he.size();) {
+    size_t j = i + 1;
+    while (j < he.size() && he[j].lo == he[i].lo && he[j].hi == he[i].hi) ++j;
+    fn(i, j - i);
+    i = j;
+  }
+}
+
+// Components through manifold edges, in order of their lowest face; `flip[f]` says whether f must
+// be reversed to be wound like its component's lowest face (breadth-first, first winding wins).
+std::vector<int> WindingComponents(const std::vector<Eigen::Vector3i>& faces,
+                                   const std::vector<HalfEdge>& he, std::vector<char>* flip,
+                                   int* count) {
+  std::vector<std::vector<std::pair<int, char>>> adj(faces.size());
+  ForEachEdge(he, [&](size_t i, size_t n) {
+    if (n != 2 || he[i].face == he[i + 1].face) return;
+    const char same = he[i].forward == he[i + 1].forward;  // same direction: windings disagree
+    adj[he[i].face].emplace_back(he[i + 1].face, same);
+    adj[he[i + 1].face].emplace_back(he[i].face, same);
+  });
+  std::vector<int> comp(faces.size(), -1);
+  flip->assign(faces.size(), 0);
+  *count = 0;
+  std::vector<int> queue;
+  for (size_t s = 0; s < faces.size(); ++s) {
+    if (comp[s] >= 0) continue;
+    comp[s] = *count;
+    queue.assign(1, static_cast<int>(s));
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const int u = queue[q];
+      for (const auto& [v, same] : adj[u]) {
+        if (comp[v] >= 0) continue;
+        comp[v] = *count;
+        (*flip)[v] = static_cast<char>((*flip)[u] ^ same);
+        queue.push_back(v);
+      }
+    }
+    ++*count;
+  }
+  return comp;
+}
+
+double FaceArea(const Mesh& m, const Eigen::Vector3i& f) {
+  const Eigen::Vector3d a = m.vertices[f[0]].cast<double>(), b = m.vertices[f[1]].cast<double>(),
+                        c = m.vertices[f[2]].cast<double>();
+  return 0.5 * (b - a).cross(c - a).norm();
+}
+
+void Reverse(Eigen::Vector3i* f) { std::swap((*f)[1], (*f)[2]); }
+
+// Caps the boundary loop v[0] -> v[1] -> ... -> v[0] (the faces' own direction) as described in
+// noise.h; returns false (and adds nothing) when its perimeter is below `min_perimeter` (its
+// vertices coincide up to rounding).
+bool CapLoop(const std::vector<int>& v, double min_perimeter, Mesh* m, MeshRepairSummary* s) {
+  const size_t n = v.size();
+  auto P = [&](size_t i) { return m->vertices[v[i % n]].cast<double>(); };
+  std::vector<double> arc(n + 1, 0.0);  // arc length at v[i], arc[n] = perimeter
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < n; ++i) {
+    arc[i + 1] = arc[i] + (P(i + 1) - P(i)).norm();
+    c += P(i) / static_cast<double>(n);
+  }
+  const double perimeter = arc[n];
+  if (!(perimeter > min_perimeter)) return false;
+  const auto add_face = [&](int a, int b, int d) {
+    m->faces.emplace_back(a, b, d);
+    ++s->added_faces;
+  };
+  if (n == 3) {
+    add_face(v[2], v[1], v[0]);
+    return true;
+  }
+  const auto add_vertex = [&](const Eigen::Vector3d& p, size_t colour_of) {
+    m->vertices.push_back(p.cast<float>());
+    if (!m->vertex_colors.empty()) m->vertex_colors.push_back(m->vertex_colors[v[colour_of]]);
+    ++s->added_vertices;
+    return static_cast<int>(m->vertices.size()) - 1;
+  };
+  double radius = 0;
+  for (size_t i = 0; i < n; ++i) radius += (P(i) - c).norm() / static_cast<double>(n);
+  const int rings = std::max(1, static_cast<int>(std::lround(radius * n / perimeter)));
+  // Ring r (0 = the loop) as vertex ids and arc parameters in [0, 1).
+  std::vector<int> outer(v.begin(), v.end());
+  std::vector<double> outer_t(n);
+  for (size_t i = 0; i < n; ++i) outer_t[i] = arc[i] / perimeter;
+  for (int r = 1; r <= rings; ++r) {
+    const size_t p = outer.size();
+    if (r == rings) {  // fan to the centre
+      const int ci = add_vertex(c, 0);
+      for (size_t i = 0; i < p; ++i) add_face(outer[(i + 1) % p], outer[i], ci);
+      break;
+    }
+    const double scale = 1.0 - static_cast<double>(r) / rings;
+    const size_t q = std::max<size_t>(3, std::lround(n * scale));
+    std::vector<int> inner(q);
+    std::vector<double> inner_t(q);
+    size_t seg = 0;
+    for (size_t k = 0; k < q; ++k) {
+      inner_t[k] = static_cast<double>(k) / q;
+      const double at = inner_t[k] * perimeter;
+      while (seg + 1 < n && arc[seg + 1] <= at) ++seg;
+      const double len = arc[seg + 1] - arc[seg];
+      const double w = len > 0 ? (at - arc[seg]) / len : 0.0;
+      const Eigen::Vector3d b = (1 - w) * P(seg) + w * P(seg + 1);
+      inner[k] = add_vertex(c + scale * (b - c), seg);
+    }
+    // Zip the two rings, advancing on the one whose next vertex comes first along the loop.
+    size_t i = 0, k = 0;
+    while (i < p || k < q) {
+      const double next_outer = i + 1 < p ? outer_t[i + 1] : 1.0;
+      const double next_inner = k + 1 < q ? inner_t[k + 1] : 1.0;
+      if (k == q || (i < p && next_outer <= next_inner)) {
+        add_face(outer[(i + 1) % p], outer[i % p], inner[k % q]);
+        ++i;
+      } else {
+        add_face(outer[i % p], inner[k % q], inner[(k + 1) % q]);
+        ++k;
+      }
+    }
+    outer = std::move(inner);
+    outer_t = std::move(inner_t);
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string MeshRepairSummary::ToString() const {
+  return StrCat(components, " components (", closed_components, " closed), ", flipped_faces,
+                " faces flipped, ", boundary_edges, " boundary and ", non_manifold_edges,
+                " non-manifold edges, ", holes_closed, " holes closed (", added_vertices,
+                " vertices, ", added_faces, " faces added), ", holes_left_open, " left open");
+}
+
+MeshRepairSummary RepairMeshSurface(Mesh* mesh, bool close_holes) {
+  HRIBENCH_CHECK(mesh != nullptr);
+  MeshRepairSummary s;
+  auto& faces = mesh->faces;
+  // 1. Consistent winding per component, the larger part (by area) keeping its own.
+  {
+    const std::vector<HalfEdge> he = SortedHalfEdges(faces);
+    std::vector<char> flip;
+    int count = 0;
+    const std::vector<int> comp = WindingComponents(faces, he, &flip, &count);
+    std::vector<double> kept(count, 0.0), flipped(count, 0.0);
+    for (size_t f = 0; f < faces.size(); ++f)
+      (flip[f] ? flipped : kept)[comp[f]] += FaceArea(*mesh, faces[f]);
+    for (size_t f = 0; f < faces.size(); ++f) {
+      if (flip[f] != (flipped[comp[f]] > kept[comp[f]])) {
+        Reverse(&faces[f]);
+        ++s.flipped_faces;
+      }
+    }
+  }
+  // 2. Boundary loops.
+  {
+    const std::vector<HalfEdge> he = SortedHalfEdges(faces);
+    std::vector<std::pair<int, int>> boundary;  // (from, to) in the face's direction
+    ForEachEdge(he, [&](size_t i, size_t n) {
+      if (n > 2) ++s.non_manifold_edges;
+      if (n != 1) return;
+      ++s.boundary_edges;
+      boundary.push_back(he[i].forward ? std::make_pair(he[i].lo, he[i].hi)
+                                       : std::make_pair(he[i].hi, he[i].lo));
+    });
+    if (close_holes && !boundary.empty()) {
+      // Coincident up to float rounding (a grid sphere's pole: sin(pi) != 0) encloses nothing.
+      Eigen::Vector3f lo = mesh->vertices[0], hi = lo;
+      for (const auto& p : mesh->vertices) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      const double min_perimeter = 1e-6 * (hi - lo).cast<double>().norm();
+      std::vector<int> starts(mesh->vertices.size(), 0), ends(mesh->vertices.size(), 0);
+      std::vector<int> from(mesh->vertices.size(), -1);  // boundary edge starting at a vertex
+      for (size_t e = 0; e < boundary.size(); ++e) {
+        ++starts[boundary[e].first];
+        ++ends[boundary[e].second];
+        from[boundary[e].first] = static_cast<int>(e);
+      }
+      std::vector<char> done(boundary.size(), 0);
+      for (size_t e0 = 0; e0 < boundary.size(); ++e0) {
+        if (done[e0]) continue;
+        std::vector<int> loop;
+        bool simple = true;
+        for (size_t e = e0;;) {
+          done[e] = 1;
+          loop.push_back(boundary[e].first);
+          const int to = boundary[e].second;
+          if (starts[to] != 1 || ends[to] != 1) {
+            simple = false;
+            break;
+          }
+          e = static_cast<size_t>(from[to]);
+          if (e == e0) break;
+          if (done[e]) {
+            simple = false;
+            break;
+          }
+        }
+        if (!simple) {
+          ++s.holes_left_open;
+        } else if (CapLoop(loop, min_perimeter, mesh, &s)) {
+          ++s.holes_closed;
+        }
+      }
+    }
+  }
+  // 3. Closed components outward (positive signed volume).
+  {
+    const std::vector<HalfEdge> he = SortedHalfEdges(faces);
+    std::vector<char> flip;
+    int count = 0;
+    const std::vector<int> comp = WindingComponents(faces, he, &flip, &count);
+    std::vector<char> open(count, 0);
+    ForEachEdge(he, [&](size_t i, size_t n) {
+      if (n == 2) return;
+      for (size_t k = i; k < i + n; ++k) open[comp[he[k].face]] = 1;
+    });
+    std::vector<double> volume(count, 0.0);
+    for (size_t f = 0; f < faces.size(); ++f) {
+      const Eigen::Vector3d a = mesh->vertices[faces[f][0]].cast<double>(),
+                            b = mesh->vertices[faces[f][1]].cast<double>(),
+                            c = mesh->vertices[faces[f][2]].cast<double>();
+      volume[comp[f]] += a.dot(b.cross(c)) / 6.0;
+    }
+    s.components = count;
+    for (int k = 0; k < count; ++k) s.closed_components += open[k] ? 0 : 1;
+    for (size_t f = 0; f < faces.size(); ++f) {
+      if (!open[comp[f]] && volume[comp[f]] < 0) {
+        Reverse(&faces[f]);
+        ++s.flipped_faces;
+      }
+    }
+  }
+  return s;
 }
 
 void AddGaussianNoise(std::vector<Eigen::Vector3f>* points, double sigma, Rng* rng) {

@@ -177,8 +177,10 @@ Placement PlaceModels(const std::vector<Mesh>& models, int count, double gap, Rn
   return p;
 }
 
-std::vector<Mesh> LoadTombariModels(const TombariOptions& o) {
+std::vector<Mesh> LoadTombariModels(const TombariOptions& o,
+                                    std::vector<MeshRepairSummary>* repairs) {
   std::vector<Mesh> models;
+  if (repairs != nullptr) repairs->clear();
   std::set<std::string> names;
   for (const auto& path : o.model_paths) {
     cloud::MeshReadResult r = cloud::ReadMesh(path);
@@ -190,6 +192,8 @@ std::vector<Mesh> LoadTombariModels(const TombariOptions& o) {
       throw Error(StrCat(path, ": model has no faces; the generator needs meshes"));
     m.vertex_colors.clear();
     NormaliseMesh(&m, o.model_diagonal);
+    const MeshRepairSummary rep = o.repair_models ? RepairMeshSurface(&m) : MeshRepairSummary{};
+    if (repairs != nullptr) repairs->push_back(rep);
     DecimateMesh(&m, o.max_model_vertices);
     // Drop vertices no face uses (scan artefacts, decimation leftovers) so mr and sampling agree.
     std::vector<int> used(m.vertices.size(), -1);
@@ -373,7 +377,8 @@ TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_r
   const auto t0 = std::chrono::steady_clock::now();
   const std::string err = o.Check();
   if (!err.empty()) throw Error(StrCat("tombari generator: ", err));
-  const std::vector<Mesh> models = LoadTombariModels(o);
+  std::vector<MeshRepairSummary> repairs;
+  const std::vector<Mesh> models = LoadTombariModels(o, &repairs);
   std::vector<double> model_mr;
   double mr = 0;
   for (const auto& m : models) {
@@ -584,9 +589,26 @@ TombariSummary GenerateTombari(const TombariOptions& o, const std::string& out_r
   }
   top["datasets"] = ds;
   top["models"] = summary.models;
+  if (o.repair_models) {
+    json rep;
+    for (size_t i = 0; i < models.size(); ++i) {
+      const MeshRepairSummary& r = repairs[i];
+      rep[models[i].name] = {{"flipped_faces", r.flipped_faces},
+                             {"boundary_edges", r.boundary_edges},
+                             {"non_manifold_edges", r.non_manifold_edges},
+                             {"holes_closed", r.holes_closed},
+                             {"holes_left_open", r.holes_left_open},
+                             {"added_vertices", r.added_vertices},
+                             {"added_faces", r.added_faces},
+                             {"closed_components", r.closed_components},
+                             {"components", r.components}};
+    }
+    top["model_repair"] = rep;
+  }
   top["options"] = {
       {"model_diagonal", o.model_diagonal},
       {"max_model_vertices", o.max_model_vertices},
+      {"repair_models", o.repair_models},
       {"model_sample_spacing_mr", o.model_sample_spacing_mr},
       {"random_views_supersample", o.random_views_supersample},
       {"noise_levels_mr", o.noise_levels_mr},

@@ -48,6 +48,11 @@ struct TombariOptions {
                                           TombariDataset::kKinect};
   double model_diagonal = 0.2;    // m, bounding-box diagonal after normalisation (Stanford-sized)
   size_t max_model_vertices = 0;  // > 0: decimate models to at most this many vertices
+  // Before decimation, wind each model's faces consistently, cap its holes and turn closed parts
+  // outward (RepairMeshSurface, noise.h; issue 12): an open scan seen through a hole shows the
+  // inside of its wall, whose rendered normals oppose the model's (CGAL's lion: 17-64% normal
+  // agreement on a third of its Random Views instances). false = the meshes as read.
+  bool repair_models = true;
   // Random Views and Kinect model files (issue 12): 0 = the mesh (vertices + faces); > 0 = an
   // even Poisson-disk sample of the mesh surface with this minimum distance in the mesh's mr,
   // written as points with their face normals and no faces, like a model merged from scans (the
@@ -100,8 +105,11 @@ struct TombariSummary {
   std::string ToString() const;  // one line per dataset
 };
 
-// Loads, normalises and (optionally) decimates the models named in options.model_paths.
-std::vector<Mesh> LoadTombariModels(const TombariOptions& options);
+// Loads, normalises, repairs (options.repair_models) and (optionally) decimates the models named
+// in options.model_paths; `repairs` (if given) receives one summary per model (all zero when not
+// repaired).
+std::vector<Mesh> LoadTombariModels(const TombariOptions& options,
+                                    std::vector<MeshRepairSummary>* repairs = nullptr);
 
 // Writes the datasets under `out_root` (created if missing). Throws hribench::Error on invalid
 // options or unreadable models.

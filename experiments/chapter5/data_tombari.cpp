@@ -87,6 +87,14 @@ std::vector<ParamSpec> TombariSpecs() {
                 "m, model bounding-box diagonal after normalisation"));
   s.push_back(I("max_model_vertices", 0, 0, {},
                 "decimate models to at most this many vertices (0 = keep)"));
+  s.push_back({"repair_models",
+               ParamType::kBool,
+               Value(d.repair_models),
+               {},
+               {},
+               {},
+               "before decimation: wind faces consistently, cap holes, closed parts outward "
+               "(open scans such as the lion show the inside of their walls; issue 12)"});
   s.push_back(R("model_sample_spacing_mr", d.model_sample_spacing_mr, 0.0, 10.0,
                 "Random Views / Kinect model files: 0 = the mesh; > 0 = an even surface sample "
                 "(Poisson disk, this minimum distance in the mesh's mr) with face normals, like a "
@@ -181,6 +189,7 @@ int RunTombari(const DataCommandArgs& args) {
     o.datasets.push_back(synth::ParseTombariDataset(d.as_string()));
   o.model_diagonal = real("model_diagonal");
   o.max_model_vertices = static_cast<size_t>(p.at("max_model_vertices").as_int());
+  o.repair_models = p.at("repair_models").as_bool();
   o.model_sample_spacing_mr = real("model_sample_spacing_mr");
   o.random_views_supersample = static_cast<int>(integer("random_views.supersample"));
   o.resolution_method = cloud::ParseMeshResolutionMethod(p.at("resolution_method").as_string());
