@@ -587,13 +587,15 @@ AggregateOutput BuildChapter3Output(const Chapter3Result& r,
     std::string why;
     if (r.classifier.rfind("libsvm", 0) == 0)
       why =
-          " libsvm, not the OISVM, is the default because at the thesis's eta = 0.1 the OISVM is "
-          "not sparse here and is less accurate: it keeps 82 of 82 training frames as basis on the "
-          "small profile and 690 of 713 on the default one, and its CV accuracy over the 42 "
-          "descriptors is a little lower (small profile: mean 59.0% vs 60.0%, best 76.8% vs 79.6%; "
-          "test1 best 89.7% for both). Those figures were measured on 2026-12-15 with "
-          "params.classifier=oisvm and oisvm_online and are not recomputed by this run (docs/"
-          "chapter3.md, eta sweep).";
+          " libsvm, not the OISVM, is the default because at eta = 0.1 (params.oisvm.eta's "
+          "default) the OISVM is not sparse here and is less accurate. Default profile (713 training frames): the "
+          "online OISVM's basis for the best descriptor holds 668 of the 713 frames, its best CV "
+          "accuracy is 73.8% (libsvm 75.5%), its mean over the 42 descriptors 63.2% (64.4%), its "
+          "best DLC on test1 89.8% (90.2%); a sparser basis costs accuracy: eta 0.3 keeps 387 "
+          "frames at 70.9% best CV, eta 0.5 95 at 60.3%, eta 0.7 18 at 45.5%. Those figures were "
+          "measured on 2026-12-24 (hribench run configs/chapter3.yaml "
+          "params.classifier=oisvm_online params.oisvm.eta=0.1,0.3,0.5,0.7,0.9, and the libsvm "
+          "default) and are not recomputed by this run (docs/chapter3.md, eta sweep).";
     out.findings.push_back(StrCat("Classifier: ", r.classifier,
                                   "; the thesis used OISVMs (3.1). In Tables 3.1 and 3.2 the "
                                   "\"support vectors\" are the OISVM's basis when it is used.",
