@@ -262,6 +262,19 @@ TEST_CASE("One colour per method in every figure, one line type per secondary va
   for (size_t a = 0; a < methods.size(); ++a)
     for (size_t b = a + 1; b < methods.size(); ++b)
       CHECK(MethodColor(methods[a]) != MethodColor(methods[b]));
+  // The rooms of each ImageCLEF edition (one line each in Fig. 3.3) are pairwise distinct.
+  for (const std::vector<std::string>& rooms :
+       {std::vector<std::string>{"Corridor", "ElevatorArea", "PrinterRoom", "LoungeArea",
+                                 "ProfessorOffice", "StudentOffice", "VisioConference",
+                                 "TechnicalRoom", "Toilet"},
+        std::vector<std::string>{"Corridor", "Hall", "ProfessorOffice", "StudentOffice",
+                                 "TechnicalRoom", "Toilet", "Secretary", "VisioConference",
+                                 "Warehouse", "ElevatorArea"}})
+    for (size_t a = 0; a < rooms.size(); ++a)
+      for (size_t b = a + 1; b < rooms.size(); ++b) {
+        INFO(rooms[a] << " vs " << rooms[b]);
+        CHECK(MethodColor(rooms[a]) != MethodColor(rooms[b]));
+      }
   CHECK(MethodColor("some new method") == MethodColor("some new method"));  // stable fallback
   CHECK(SecondaryDashType(0) == 1);
   CHECK(SecondaryDashType(1) != SecondaryDashType(0));

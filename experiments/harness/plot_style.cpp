@@ -47,6 +47,21 @@ const std::vector<std::pair<std::string, std::string>>& Palette() {
       {"single descriptors", "#0072b2"},
       {"descriptors and combinations", "#0072b2"},
       {"imageclef 2012", "#999999"},
+      // Chapter 3 rooms (Fig. 3.3's one line per room): Paul Tol's muted scheme for the 2012
+      // rooms, his bright one for the three only 2013 has, so the rooms of either edition are
+      // pairwise distinct (hashed fallbacks gave LoungeArea, StudentOffice and Toilet one grey).
+      {"corridor", "#332288"},
+      {"elevatorarea", "#88ccee"},
+      {"printerroom", "#44aa99"},
+      {"loungearea", "#117733"},
+      {"professoroffice", "#999933"},
+      {"studentoffice", "#ddcc77"},
+      {"visioconference", "#cc6677"},
+      {"technicalroom", "#882255"},
+      {"toilet", "#aa4499"},
+      {"hall", "#4477aa"},
+      {"secretary", "#ee6677"},
+      {"warehouse", "#ccbb44"},
       // Chapter 6 systems.
       {"gold", "#000000"},
       {"ursus", "#0072b2"},

@@ -14,7 +14,8 @@ namespace hribench::exp {
 // by a hash of the whole key (stable across runs and machines). Palette (by chapter):
 //   5/8 descriptors and detectors: SBP, SHOT, FPFH, SI, ISS, Harris3D, "SBP (RF)";
 //   8 pipelines: sbp_ransac, fpfh_ransac, fpfh_prerejective, ...;  7 trackers: nn, kalman;
-//   3 sources and combinations: visual, depth, DLC, CLC, PCA;  6 NLU and ASR systems: gold,
+//   3 sources and combinations: visual, depth, DLC, CLC, PCA;  3 ImageCLEF rooms (2012 and 2013:
+//   Corridor, ..., VisioConference, Hall, Secretary, Warehouse);  6 NLU and ASR systems: gold,
 //   ursus, floor, bio, ps_generic, ps_domain, ps_jsgf;  5 datasets: Retrieval, Random
 //   Views, Kinect, Space Time;  4 semantic classes: coffee_mug, water_bottle, ...;
 //   thesis values: "Thesis".
