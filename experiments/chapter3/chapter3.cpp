@@ -174,7 +174,7 @@ AggregateOutput Chapter3Experiment::Aggregate(const std::vector<JobOutcome>& job
                                     static_cast<int64_t>(rows.back().result.timing_s.total),
                                     " s."));
     }
-    out.tables.push_back(ch3::SweepTable(rows));
+    out.tables.insert(out.tables.begin(), ch3::SweepTable(rows));  // a sweep's first question
   }
   return out;
 }

@@ -398,6 +398,7 @@ Plot Figure34(const Chapter3Result& r) {
       PlotSeries s;
       s.label = mod + (chosen ? " selected" : "");
       s.style = "points";
+      s.dash = chosen ? 2 : 0;  // same colour per source; selected ones as triangles
       for (size_t i = 0; i < r.descriptors.size(); ++i) {
         const DescriptorResult& d = r.descriptors[i];
         if (d.modality == mod && sel.count(i) == (chosen ? 1u : 0u))
