@@ -589,7 +589,8 @@ AggregateOutput BuildChapter3Output(const Chapter3Result& r,
     if (r.classifier.rfind("libsvm", 0) == 0)
       why =
           " libsvm, not the OISVM, is the default because at eta = 0.1 (params.oisvm.eta's "
-          "default) the OISVM is not sparse here and is less accurate. Default profile (713 training frames): the "
+          "default) the OISVM is not sparse here and is less accurate. Default profile (713 "
+          "training frames): the "
           "online OISVM's basis for the best descriptor holds 668 of the 713 frames, its best CV "
           "accuracy is 73.8% (libsvm 75.5%), its mean over the 42 descriptors 63.2% (64.4%), its "
           "best DLC on test1 89.8% (90.2%); a sparser basis costs accuracy: eta 0.3 keeps 387 "
@@ -620,8 +621,8 @@ Table SweepTable(const std::vector<SweepJob>& jobs) {
       "training sequence for the best descriptor (continual table; oisvm_online only) of "
       "training_frames. The jobs' seconds are in their findings (timings are not in tables that "
       "must be byte-identical run to run).";
-  t.columns = {Col("swept", 0), Col("classifier", 0), Col("best_descriptor", 0),
-               Col("best_cv"), Col("mean_cv")};
+  t.columns = {Col("swept", 0), Col("classifier", 0), Col("best_descriptor", 0), Col("best_cv"),
+               Col("mean_cv")};
   const std::vector<std::string> tests =
       jobs.empty() ? std::vector<std::string>{} : jobs.front().result.tests;
   for (const auto& name : tests) {
@@ -654,9 +655,8 @@ Table SweepTable(const std::vector<SweepJob>& jobs) {
       row.push_back(dlc < 0 ? Cell::Empty() : Cell(dlc));
     }
     row.push_back(r.selected.size());
-    row.push_back(r.continual && !r.continual->steps.empty()
-                      ? Cell(r.continual->steps.back().basis)
-                      : Cell::Empty());
+    row.push_back(r.continual && !r.continual->steps.empty() ? Cell(r.continual->steps.back().basis)
+                                                             : Cell::Empty());
     row.push_back(r.train_frames);
     t.AddRow(row);
   }

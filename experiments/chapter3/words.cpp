@@ -130,8 +130,8 @@ namespace {
 
 StageSpec WordsSpec(const ParamMap& dsift_params, const FrameSet& frames, size_t i, int t,
                     const std::string& dict_key) {
-  StageSpec spec{kWordsStage.name, dsift_params, {frames.file_hash[i][t], dict_key},
-                 kWordsStage.version};
+  StageSpec spec{
+      kWordsStage.name, dsift_params, {frames.file_hash[i][t], dict_key}, kWordsStage.version};
   spec.params["type"] = Value(kTypes[t]);
   return spec;
 }
@@ -139,8 +139,7 @@ StageSpec WordsSpec(const ParamMap& dsift_params, const FrameSet& frames, size_t
 // Every histogram of every frame from the words (stage "ch3_words", computed or read per frame
 // and image type) into h->cat.
 void HistogramsFromWords(JobContext& ctx, const Chapter3Options& o, const FrameSet& frames,
-                         const Dictionaries& dicts, const std::string dict_key[2],
-                         Histograms* h) {
+                         const Dictionaries& dicts, const std::string dict_key[2], Histograms* h) {
   const ParamMap dsift_params = DsiftStageParams(o);
   const auto& specs = h->specs;
   ParallelFor(frames.all.size(), std::max(1, ctx.threads()), [&](size_t i) {
@@ -209,8 +208,7 @@ Histograms ComputeHistograms(JobContext& ctx, const Chapter3Options& o, const Fr
                                       [&](const StageSpec& s) { return ctx.Cached(s); });
   std::once_flag words_done;  // the words are read when a histogram stage must be computed
   auto from_words = [&] {
-    std::call_once(words_done,
-                   [&] { HistogramsFromWords(ctx, o, frames, dicts, dict_key, &h); });
+    std::call_once(words_done, [&] { HistogramsFromWords(ctx, o, frames, dicts, dict_key, &h); });
   };
   if (!all_cached) from_words();
   ctx.Log(StrCat("histograms of ", specs.size(), " descriptors: ",

@@ -76,7 +76,8 @@ TEST_CASE("CSV round trip keeps commas, quotes, newlines and numbers") {
 }
 
 TEST_CASE("CSV reader: identifiers stay text, CRLF and BOM accepted, one-column empties") {
-  const Table t = ParseCsvTable("\xEF\xBB\xBFid,code,v,e\r\nV1,007,2.50,1e-3\r\nX,+5,1,2E+1\r\n", "m.csv", "m");
+  const Table t =
+      ParseCsvTable("\xEF\xBB\xBFid,code,v,e\r\nV1,007,2.50,1e-3\r\nX,+5,1,2E+1\r\n", "m.csv", "m");
   REQUIRE(t.rows.size() == 2);
   CHECK(t.columns[0].name == "id");
   CHECK(t.rows[0][1].kind == Cell::Kind::kText);
@@ -203,7 +204,8 @@ Plot SamplePlot() {
   p.xlabel = "scale (mesh resolutions)";
   p.ylabel = "repeatability";
   p.series.push_back({"SBP", {1, 2, 4, 8}, {0.9, 0.8, 0.6, 0.3}, {}, "linespoints"});
-  p.series.push_back({"ISS", {1, 2, 4, 8}, {0.7, 0.6, 0.5, 0.4}, {0.05, 0.04, 0.03, 0.02}, "lines"});
+  p.series.push_back(
+      {"ISS", {1, 2, 4, 8}, {0.7, 0.6, 0.5, 0.4}, {0.05, 0.04, 0.03, 0.02}, "lines"});
   p.logx = true;
   return p;
 }
@@ -373,8 +375,11 @@ TEST_CASE("Report shows our tables beside the thesis's") {
   in.plots.push_back(p);
   in.findings = {"SBP is **faster** than <FPFH>."};
   in.reference_dir = std::string(HRIBENCH_SOURCE_DIR) + "/results/reference/thesis";
-  in.provenance = {{"git_commit", "abc123"}, {"dirty", true}, {"machine", "box"},
-                   {"cores", 2}, {"wall_time_s", 12.5}};
+  in.provenance = {{"git_commit", "abc123"},
+                   {"dirty", true},
+                   {"machine", "box"},
+                   {"cores", 2},
+                   {"wall_time_s", 12.5}};
   in.failed_jobs = {"deadbeef: boom <x> (logs/deadbeef.log)"};
   WriteReport(in, d);
   const std::string md = ReadFile(d + "/report.md");
