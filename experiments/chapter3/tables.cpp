@@ -372,6 +372,7 @@ Plot Figure33(const Chapter3Result& r) {
   f.title = "Training frames per category in each cross-validation fold";
   f.xlabel = "fold";
   f.ylabel = "frames";
+  f.ymin = 0;  // counts: the autoscale margin drew the axis down to -5
   const auto& counts = r.fold_class_counts;
   for (size_t c = 0; c < r.categories.size(); ++c) {
     PlotSeries s;
