@@ -156,20 +156,11 @@ AggregateOutput Chapter3Experiment::Aggregate(const std::vector<JobOutcome>& job
                                " jobs; table_3_sweep has one row per finished job, the other "
                                "tables show the first finished one (",
                                job->hash.substr(0, 12), ")."));
-    // The keys whose values differ between jobs name each row.
-    std::vector<std::string> swept;
-    for (const auto& [key, value] : jobs.front().params)
-      for (const auto& j : jobs) {
-        const auto it = j.params.find(key);
-        if (it == j.params.end() || !(it->second == value)) {
-          swept.push_back(key);
-          break;
-        }
-      }
+    // The plan's swept keys name each row.
     std::vector<ch3::SweepJob> rows;
     for (const auto& j : jobs) {
       if (!j.ok) continue;
-      rows.push_back({SweptText(j.params, swept), ch3::Chapter3ResultFromJson(j.result)});
+      rows.push_back({SweptText(j.params, j.swept_keys), ch3::Chapter3ResultFromJson(j.result)});
       out.findings.push_back(StrCat("Sweep job ", rows.back().swept, ": ",
                                     static_cast<int64_t>(rows.back().result.timing_s.total),
                                     " s."));

@@ -209,6 +209,7 @@ struct Claim {
 // One job's outcome as aggregation sees it.
 struct JobOutcome {
   ParamMap params;
+  std::vector<std::string> swept_keys;  // the keys the plan's grid varies (Job::swept_keys)
   std::string hash;
   bool ok = false;
   nlohmann::json result;  // what the job function returned (ok only)

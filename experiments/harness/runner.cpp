@@ -45,6 +45,7 @@ AggregateInfo AggregateRun(const Plan& plan, const std::string& cache_dir,
   for (const Job& job : plan.jobs) {
     JobOutcome o;
     o.params = job.params;
+    o.swept_keys = job.swept_keys;
     o.hash = job.hash;
     nlohmann::json rec;
     if (ReadJobResult(JobResultPath(cache_dir, plan.experiment->name(), job.hash), job.hash,
